@@ -159,25 +159,34 @@ std::optional<unsigned> structuralStackDepth(const Program& program, const std::
   return deepest;
 }
 
+// The percepts the agent polls: those it reads (contexts, rules, ?g) or has
+// plans for. A percept it never looks at cannot change what it does, so it
+// costs neither a belief slot nor a poll.
 std::vector<Signature> perceptsOf(const Program& program) {
   std::vector<Signature> percepts;
+  std::set<Signature> seen;
+  auto used = [&](const Signature& sig) {
+    if (!seen.insert(sig).second) return;
+    if (program.interface()) {
+      if (program.percept(sig)) percepts.push_back(sig);
+    } else if (!program.agentManaged(sig) && sig.name != "true" && sig.name != "false") {
+      // Without an interface, a belief the agent reads, or has a plan for,
+      // but never holds itself can only come from the environment.
+      percepts.push_back(sig);
+    }
+  };
+  for (const auto& [sig, _] : program.inventory().beliefsRead) used(sig);
+  for (const auto& [key, _] : program.plansByTrigger()) {
+    if (key.type == TriggerType::Belief && key.op != TriggerOp::GoalState) used(key.signature);
+  }
+  // Declaration order, so the poll order follows the interface file.
   if (const Interface* interface = program.interface()) {
+    std::vector<Signature> ordered;
     for (const InterfaceDecl& d : interface->decls()) {
-      if (d.kind == InterfaceDecl::Kind::Percept) percepts.push_back({d.name, d.params.size()});
+      Signature sig{d.name, d.params.size()};
+      if (d.kind == InterfaceDecl::Kind::Percept && seen.count(sig) && program.percept(sig)) ordered.push_back(sig);
     }
-  } else {
-    // Without an interface, a belief the agent reads, or has a plan for, but
-    // never holds itself can only come from the environment.
-    std::set<Signature> seen;
-    auto consider = [&](const Signature& sig) {
-      if (!program.agentManaged(sig) && sig.name != "true" && sig.name != "false" && seen.insert(sig).second) {
-        percepts.push_back(sig);
-      }
-    };
-    for (const auto& [sig, _] : program.inventory().beliefsRead) consider(sig);
-    for (const auto& [key, _] : program.plansByTrigger()) {
-      if (key.type == TriggerType::Belief && key.op != TriggerOp::GoalState) consider(key.signature);
-    }
+    percepts = std::move(ordered);
   }
   return percepts;
 }
