@@ -5,10 +5,15 @@
 
 #include <stdint.h>
 
-void platform_write(int fd, const char *bytes, unsigned length); /* 1 stdout, 2 stderr */
+/* The run's statistics go to file descriptor 3 where the program's
+ * runner opened one (aslc run does), else to stderr. */
+#define PLATFORM_STATS_FD 3
+
+void platform_write(int fd, const char *bytes, unsigned length); /* 1 stdout, 2 stderr, 3 stats */
 _Noreturn void platform_exit(int status);
 void platform_phase(unsigned phase); /* an aslc_phase starts */
-/* The phase times the platform measured, as JSON members ("" if none). */
+/* The phase times the platform measured, as JSON members on the stats
+ * stream (nothing if none). */
 void platform_phase_report(void);
 
 #endif

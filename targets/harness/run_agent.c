@@ -2,10 +2,13 @@
  * with the agent object and an environment. Build with -DASLC_AGENT=name
  * -DASLC_MAX_CYCLES=N and the agent's generated header as "agent.h".
  *
- * Exit status: 0 idle or halted, 3 fault, 4 ASLC_MAX_CYCLES reached.
- * The last line on stderr is "aslc-stats {JSON}": the observed maxima,
- * which `aslc run` turns into its --stats file and summary. */
+ * Exit status: 0 idle or halted, or the environment ended the run
+ * (environment.h); 3 fault, 4 ASLC_MAX_CYCLES reached.
+ * The last line on the stats stream (platform.h) is "aslc-stats {JSON}":
+ * the observed maxima, which `aslc run` turns into its --stats file and
+ * summary. */
 #include "agent.h"
+#include "environment.h"
 #include "platform.h"
 
 #define GLUE2(a, b) a##b
@@ -21,15 +24,16 @@ static unsigned text_length(const char *s) {
 }
 
 static void err(const char *s) { platform_write(2, s, text_length(s)); }
+static void stat(const char *s) { platform_write(PLATFORM_STATS_FD, s, text_length(s)); }
 
-static void err_number(uint32_t v) {
+static void stat_number(uint32_t v) {
   char digits[12];
   unsigned n = sizeof digits;
   do {
     digits[--n] = (char)('0' + v % 10);
     v /= 10;
   } while (v);
-  platform_write(2, digits + n, sizeof digits - n);
+  platform_write(PLATFORM_STATS_FD, digits + n, sizeof digits - n);
 }
 
 void aslc_hook_write(const char *bytes, unsigned length) { platform_write(1, bytes, length); }
@@ -55,12 +59,17 @@ void aslc_hook_dropped(const char *agent, const char *goal) {
 }
 
 static void member(const char *name, uint32_t value, int last) {
-  err("\"");
-  err(name);
-  err("\":");
-  err_number(value);
-  if (!last) err(",");
+  stat("\"");
+  stat(name);
+  stat("\":");
+  stat_number(value);
+  if (!last) stat(",");
 }
+
+/* An environment defines these only if it needs them. */
+__attribute__((weak)) void environment_start(void) {}
+__attribute__((weak)) bool environment_complete(void) { return false; }
+__attribute__((weak)) void environment_end(void) {}
 
 int main(void) {
   /* Phase 4 measures a phase with nothing in it: what the hooks themselves
@@ -69,25 +78,30 @@ int main(void) {
     aslc_hook_phase(4);
     aslc_hook_phase(ASLC_PHASE_NONE);
   }
+  environment_start();
   AGENT_INIT();
   aslc_status status = ASLC_RUNNING;
   uint32_t cycles = 0;
-  while (status == ASLC_RUNNING && cycles < (uint32_t)ASLC_MAX_CYCLES) {
+  bool complete = false;
+  while (status == ASLC_RUNNING && cycles < (uint32_t)ASLC_MAX_CYCLES && !complete) {
     status = AGENT_STEP();
     ++cycles;
+    complete = environment_complete();
   }
+  environment_end();
   aslc_stats stats;
   AGENT_STATS(&stats);
-  err("aslc-stats {");
+  stat("aslc-stats {");
   member("status", (uint32_t)status, 0);
+  member("environment_complete", complete, 0);
   member("reasoning_cycles", stats.reasoning_cycles, 0);
   member("intention_stack_depth", stats.intention_stack_depth, 0);
   member("intentions", stats.intentions, 0);
   member("events", stats.events, 0);
   member("beliefs", stats.beliefs, 1);
   platform_phase_report();
-  err("}\n");
+  stat("}\n");
   if (status == ASLC_FAULT) platform_exit(3);
-  if (status == ASLC_RUNNING) platform_exit(4);
+  if (status == ASLC_RUNNING && !complete) platform_exit(4);
   platform_exit(0);
 }

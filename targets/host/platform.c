@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 199309L
 #include "platform.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -10,6 +11,10 @@
 void platform_write(int fd, const char *bytes, unsigned length) {
   while (length > 0) {
     ssize_t n = write(fd, bytes, length);
+    if (n < 0 && errno == EBADF && fd == PLATFORM_STATS_FD) {
+      fd = 2;
+      continue;
+    }
     if (n <= 0) return;
     bytes += n;
     length -= (unsigned)n;
@@ -54,5 +59,5 @@ void platform_phase_report(void) {
                      (unsigned long long)phases[k].max_ns);
   }
   used += snprintf(text + used, sizeof text - (size_t)used, "}");
-  platform_write(2, text, (unsigned)used);
+  platform_write(PLATFORM_STATS_FD, text, (unsigned)used);
 }

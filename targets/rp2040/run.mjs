@@ -1,11 +1,13 @@
 #!/usr/bin/env node
 // Runs a bare-metal Thumb program (an ELF linked with rp2040.ld) in the
 // rp2040js RP2040 emulator, with semihosting I/O and per-phase cycle counts.
-//   node run.mjs ELF [--max-cycles N] [--phases OUT.json]
+//   node run.mjs ELF [--max-cycles N] [--phases OUT.json] [--environment PROGRAM]
 // Exit status: the program's own (semihosting exit), 2 usage or bad ELF,
 // 124 --max-cycles reached, 125 the program did something the emulator
 // cannot run (see docs/targets.md).
-import { readFileSync, writeFileSync } from 'node:fs';
+import { spawn } from 'node:child_process';
+import { readFileSync, writeFileSync, writeSync } from 'node:fs';
+import { createInterface } from 'node:readline';
 import { RP2040 } from 'rp2040js';
 
 const EXIT_USAGE = 2;
@@ -17,6 +19,8 @@ const BKPT_SEMIHOSTING = 0xbeab; // bkpt 0xab
 const SYS_WRITE = 0x05;
 const SYS_EXIT = 0x18;
 const SYS_EXIT_EXTENDED = 0x20;
+const SYS_ENVIRONMENT = 0x100; // the first operation ARM leaves to applications
+const STATS_HANDLE = 3; // our file descriptor 3 if it is open, else stderr
 const ADP_STOPPED_APPLICATION_EXIT = 0x20026;
 
 // The phase marker (phase.h): 4 cycles of set-up, then a store to SIO
@@ -38,12 +42,13 @@ class Stop extends Error {
 }
 
 function parseArgs(argv) {
-  const usage = 'usage: run.mjs ELF [--max-cycles N] [--phases OUT.json]';
-  const options = { elf: null, maxCycles: Infinity, phases: null };
+  const usage = 'usage: run.mjs ELF [--max-cycles N] [--phases OUT.json] [--environment PROGRAM]';
+  const options = { elf: null, maxCycles: Infinity, phases: null, environment: null };
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i];
     if (arg === '--max-cycles' && /^[0-9]+$/.test(argv[i + 1] ?? '')) options.maxCycles = Number(argv[++i]);
     else if (arg === '--phases' && argv[i + 1] !== undefined) options.phases = argv[++i];
+    else if (arg === '--environment' && argv[i + 1] !== undefined) options.environment = argv[++i];
     else if (!arg.startsWith('-') && options.elf === null) options.elf = arg;
     else throw new Stop(EXIT_USAGE, `bad argument '${arg}'\n${usage}`);
   }
@@ -112,10 +117,65 @@ class Phases {
   }
 }
 
-function run(options) {
+// An environment simulated on the host: a program that answers one line
+// per call, "CALL ARG..." -> "RESULT OUT...", all words unsigned decimal
+// (the protocol of the environment server aslc generates).
+class Environment {
+  constructor(program) {
+    this.pending = []; // callbacks waiting for their reply line, oldest first
+    this.child = spawn(program, [], { stdio: ['pipe', 'pipe', 'inherit'] });
+    this.failure = null;
+    const fail = (why) => {
+      this.failure ??= new Stop(EXIT_FAULT, why);
+      for (const waiter of this.pending.splice(0)) waiter.reject(this.failure);
+    };
+    this.exited = new Promise((resolve) => {
+      this.child.on('exit', (code, signal) => {
+        fail(`the environment program ended (${signal ?? 'status ' + code}) while the agent was running`);
+        resolve(code);
+      });
+    });
+    this.child.on('error', (e) => fail(`cannot run the environment program ${program}: ${e.message}`));
+    this.child.stdin.on('error', () => {}); // a dead child is reported through 'exit'
+    createInterface({ input: this.child.stdout }).on('line', (line) => this.pending.shift()?.resolve(line));
+  }
+  call(words) {
+    if (this.failure) return Promise.reject(this.failure);
+    return new Promise((resolve, reject) => {
+      this.pending.push({ resolve, reject });
+      this.child.stdin.write(words.join(' ') + '\n');
+    });
+  }
+  // Lets the program finish (its output files written) before we exit.
+  async close() {
+    this.child.stdin.end();
+    await this.exited;
+  }
+}
+
+// Writes guest output to one of our streams; handle 3 falls back to stderr
+// where nobody opened our descriptor 3.
+function writeStream(handle, bytes) {
+  if (handle === STATS_HANDLE) {
+    try {
+      writeSync(STATS_HANDLE, bytes);
+      return true;
+    } catch {
+      handle = 2;
+    }
+  }
+  const stream = { 1: process.stdout, 2: process.stderr }[handle];
+  if (!stream) return false;
+  stream.write(bytes);
+  return true;
+}
+
+async function run(options) {
   const mcu = new RP2040(); // starts with flash erased to 0xff
   const { core, clock } = mcu;
   const phases = new Phases();
+  const environment = options.environment ? new Environment(options.environment) : null;
+  let environmentCall = null; // a SYS_ENVIRONMENT call the loop answers after its instruction
   let result = null; // a Stop once the run is over
   const finish = (status, message) => {
     result ??= new Stop(status, message);
@@ -141,12 +201,16 @@ function run(options) {
     const word = (i) => mcu.readUint32(block + 4 * i);
     if (op === SYS_WRITE) {
       const [handle, buf, len] = [word(0), word(1), word(2)];
-      const stream = { 1: process.stdout, 2: process.stderr }[handle];
-      if (!stream) return finish(EXIT_FAULT, `semihosting write to unknown handle ${handle}`);
       const bytes = Buffer.alloc(len);
       for (let i = 0; i < len; i++) bytes[i] = mcu.readUint8(buf + i);
-      stream.write(bytes);
+      if (!writeStream(handle, bytes)) return finish(EXIT_FAULT, `semihosting write to unknown handle ${handle}`);
       core.registers[0] = 0; // bytes not written
+    } else if (op === SYS_ENVIRONMENT) {
+      if (!environment) return finish(EXIT_FAULT, `environment call at pc ${hex(pc)}, but no --environment program`);
+      const [call, nargs, args, nresults, results] = [word(0), word(1), word(2), word(3), word(4)];
+      const words = [call];
+      for (let i = 0; i < nargs; i++) words.push(mcu.readUint32(args + 4 * i));
+      environmentCall = { words, nresults, results };
     } else if (op === SYS_EXIT || op === SYS_EXIT_EXTENDED) {
       // AArch32 SYS_EXIT passes the reason in r1 and no status.
       const [reason, status] = op === SYS_EXIT ? [block, 0] : [word(0), word(1)];
@@ -189,6 +253,24 @@ function run(options) {
     } else {
       clock.tick(core.executeInstruction() * nanosPerCycle);
     }
+    if (environmentCall) {
+      const { words, nresults, results } = environmentCall;
+      environmentCall = null;
+      let reply;
+      try {
+        reply = (await environment.call(words)).trim().split(/ +/).map(Number);
+      } catch (e) {
+        if (!(e instanceof Stop)) throw e;
+        result = e;
+        break;
+      }
+      if (reply.length !== 1 + nresults || reply.some((w) => !Number.isInteger(w))) {
+        finish(EXIT_FAULT, `the environment program answered '${reply.join(' ')}' to call ${words.join(' ')}`);
+      } else {
+        core.registers[0] = reply[0] >>> 0;
+        for (let i = 0; i < nresults; i++) mcu.writeUint32(results + 4 * i, reply[1 + i] >>> 0);
+      }
+    }
     // A fault wins over an exit in the same instruction (say, a bad block).
     if (logged.length) {
       result = new Stop(EXIT_FAULT, `emulator fault at cycle ${core.cycles}:\n  ${logged.join('\n  ')}`);
@@ -197,6 +279,7 @@ function run(options) {
     }
   }
 
+  if (environment) await environment.close();
   if (options.phases) {
     const markerCycles = MARK_SETUP_CYCLES + MARK_STORE_CYCLES;
     const report = { exit_status: result.status, cycles: core.cycles, marker_cycles: markerCycles, phases };
@@ -212,7 +295,7 @@ function run(options) {
 // Exits through process.exitCode, not process.exit(), so that the guest's
 // output still in the stdout/stderr pipes is flushed first.
 try {
-  const result = run(parseArgs(process.argv.slice(2)));
+  const result = await run(parseArgs(process.argv.slice(2)));
   if (result.message) process.stderr.write(`run.mjs: ${result.message}\n`);
   process.exitCode = result.status;
 } catch (e) {

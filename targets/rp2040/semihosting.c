@@ -3,6 +3,7 @@
 enum {
   SYS_WRITE = 0x05,          // block: handle, buffer, length
   SYS_EXIT_EXTENDED = 0x20,  // block: reason, status
+  SYS_ENVIRONMENT = 0x100,   // block: call, argument count, arguments, result count, results
   ADP_Stopped_ApplicationExit = 0x20026,
 };
 
@@ -28,4 +29,11 @@ _Noreturn void aslc_sh_exit(int status) {
   call(SYS_EXIT_EXTENDED, block);
   for (;;) {
   }
+}
+
+// 0x100 is the first of the operations ARM leaves to applications.
+unsigned aslc_sh_environment(unsigned call_index, const unsigned* args, unsigned nargs, unsigned* results,
+                             unsigned nresults) {
+  const unsigned block[5] = {call_index, nargs, (unsigned)args, nresults, (unsigned)results};
+  return (unsigned)call(SYS_ENVIRONMENT, block);
 }

@@ -11,4 +11,10 @@ void aslc_sh_write(int fd, const char* buf, unsigned len);
 // Ends the program; the host exits with status.
 _Noreturn void aslc_sh_exit(int status);
 
+// Calls function `call_index` of an environment the runner simulates on the
+// host (run.mjs --environment), passing `nargs` words and receiving
+// `nresults` words; returns the call's result word.
+unsigned aslc_sh_environment(unsigned call_index, const unsigned* args, unsigned nargs, unsigned* results,
+                             unsigned nresults);
+
 #endif

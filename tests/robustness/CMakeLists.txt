@@ -39,7 +39,22 @@ set(robustness_cases
   usage-no-file
   usage-bogus-option
   compile-unwritable-output
-  compile-bad-input-writes-nothing)
+  compile-bad-input-writes-nothing
+  maze-dangling-segment
+  maze-dangling-vertical
+  maze-unknown-character
+  maze-tab
+  maze-no-start
+  maze-no-goal
+  maze-empty
+  maze-two-goals
+  maze-start-two-segments
+  maze-lonely-node
+  maze-nul-byte
+  maze-missing-file
+  maze-crlf-line-ends
+  maze-needs-a-maze
+  maze-options-need-env-maze)
 
 # Sanitized builds run several times slower (scripts/test.sh also scales the
 # script's own limits with ASLC_TIME_SCALE).

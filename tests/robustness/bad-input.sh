@@ -716,6 +716,61 @@ case $case_name in
     [[ $(cat x.o) == old ]] || fail "the old output was changed"
     ;;
 
+  # ---- maze files (aslc run --env maze): the first problem, where it is
+  maze-*)
+    printf '!go.\n+!go <- follow_segment.\n' >agent.asl
+    maze() { run 60 run --diagnostics-format=json --board pololu-3pi-2040 --env maze --maze m.txt "$@" agent.asl; }
+    case $case_name in
+      maze-dangling-segment)
+        printf 'S--+\n   |\n+--G-\n' >m.txt
+        maze; expect_exit 1; expect_code maze-syntax; expect_at maze-syntax 3 5; expect_count 1 'at its right end' ;;
+      maze-dangling-vertical)
+        printf 'S--+--G\n   |\n' >m.txt
+        maze; expect_exit 1; expect_at maze-syntax 2 4; expect_count 1 'below it' ;;
+      maze-unknown-character)
+        printf 'S--+\n   x\n   G\n' >m.txt
+        maze; expect_exit 1; expect_at maze-syntax 2 4; expect_count 1 "'x' is not a maze character" ;;
+      maze-tab)
+        printf 'S--+\n\t  |\n   G\n' >m.txt
+        maze; expect_exit 1; expect_at maze-syntax 2 1; expect_count 1 'a tab is not a maze character' ;;
+      maze-no-start)
+        printf '+--G\n' >m.txt
+        maze; expect_exit 1; expect_at maze-syntax 1 1; expect_count 1 "no start 'S'" ;;
+      maze-no-goal)
+        printf 'S--+\n' >m.txt
+        maze; expect_exit 1; expect_at maze-syntax 1 1; expect_count 1 "no goal 'G'" ;;
+      maze-empty)
+        : >m.txt
+        maze; expect_exit 1; expect_at maze-syntax 1 1; expect_count 1 "no start 'S'" ;;
+      maze-two-goals)
+        printf 'S--G--G\n' >m.txt
+        maze; expect_exit 1; expect_at maze-syntax 1 7; expect_count 1 "a second goal 'G'; the first is at line 1, column 4" ;;
+      maze-start-two-segments)
+        printf 'G--S--+\n' >m.txt
+        maze; expect_exit 1; expect_at maze-syntax 1 4; expect_count 1 "exactly one segment; it has 2" ;;
+      maze-lonely-node)
+        printf 'S--G\n\n+\n' >m.txt
+        maze; expect_exit 1; expect_at maze-syntax 3 1; expect_count 1 'on no segment' ;;
+      maze-nul-byte)
+        printf 'S--G\0\n' >m.txt
+        maze; expect_exit 1; expect_at maze-syntax 1 5; expect_count 1 'byte 0x00 is not a maze character' ;;
+      maze-missing-file)
+        maze; expect_exit 1; expect_code file-not-found ;;
+      maze-crlf-line-ends)
+        # Line ends do not count as characters: S east to a corner, south to G.
+        printf 'S--+\r\n   |\r\n   G\r\n' >m.txt
+        printf '!go.\n+!go <- follow_segment; check_situation; turn_right; follow_segment; stop.\n' >agent.asl
+        maze; expect_exit 0; expect_no_errors ;;
+      maze-needs-a-maze)
+        run 10 run --board pololu-3pi-2040 --env maze agent.asl; expect_exit 2; expect_count 1 'needs a maze file' ;;
+      maze-options-need-env-maze)
+        printf 'S--G\n' >m.txt
+        run 10 run --board pololu-3pi-2040 --env stub --maze m.txt agent.asl; expect_exit 2
+        expect_count 1 'is an option of --env maze' ;;
+      *) echo "bad-input.sh: unknown case '$case_name'" >&2; exit 2 ;;
+    esac
+    ;;
+
   *)
     echo "bad-input.sh: unknown case '$case_name'" >&2
     exit 2

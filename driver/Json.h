@@ -1,0 +1,33 @@
+// A small JSON reader and writer for the files aslc's runs exchange (the
+// harness' statistics, the emulator's phase counts, the maze result).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace aslc::driver {
+
+struct Json {
+  using Array = std::vector<Json>;
+  // Members in the order they were read or added.
+  using Object = std::vector<std::pair<std::string, Json>>;
+  std::variant<std::nullptr_t, bool, double, std::string, Array, Object> value;
+
+  // The member `key` of an object, or null.
+  const Json* find(std::string_view key) const;
+  std::optional<double> number(std::string_view key) const;
+  // Adds or replaces a member (this must be an object).
+  void set(std::string key, Json member);
+};
+
+// Null if `text` is not one JSON value.
+std::optional<Json> parseJson(std::string_view text);
+// Numbers with no fraction print as integers.
+void writeJson(std::ostream& out, const Json& json, int indent = 0);
+
+}  // namespace aslc::driver

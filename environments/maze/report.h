@@ -1,0 +1,19 @@
+/* What a maze run leaves behind: its result as JSON members, and a picture
+ * of the maze with the robot's route. */
+#ifndef ASLC_MAZE_REPORT_H
+#define ASLC_MAZE_REPORT_H
+
+#include <stdio.h>
+
+#include "robot.h"
+
+/* {"maze":..., "reached_goal":..., "path":[[row,col],...], "actions":{...},
+ * "refused_actions":{...}, "sim_time_s":..., "distance_m":...} */
+void report_result(FILE *out, const char *maze_name, const robot *r);
+
+/* An SVG picture: the maze's lines, the route beside them (on the right of
+ * the direction of travel, so a dead end shows out and back), the stops
+ * numbered, S and G marked. */
+void report_picture(FILE *out, const char *maze_name, const robot *r);
+
+#endif
