@@ -291,12 +291,20 @@ unsigned long long count(const Json& json, std::string_view key) {
   return static_cast<unsigned long long>(json.number(key).value_or(0));
 }
 
-// Per phase, count, average and maximum, less what marking a phase costs
-// (the harness times an empty phase for that).
+// What marking a phase costs: the least time the harness measured for an
+// empty phase (ns on the host, emulator cycles on rp2040).
+double markerCost(const Json& stats, bool cycles) {
+  const Json* phases = stats.find(cycles ? "phases_cycles" : "phases_ns");
+  if (phases && cycles) phases = phases->find("phases");
+  const Json* empty = phases ? phases->find(cycles ? "4" : "hooks_only") : nullptr;
+  return empty ? empty->number(cycles ? "min_cycles" : "min").value_or(0) : 0;
+}
+
+// Per phase, count, average and maximum, less what marking a phase costs.
 Json phaseFigures(const Json& stats, bool cycles) {
   static const char* const kNames[] = {"belief_update", "plan_selection", "intention_execution"};
   Json phases{Json::Object{}};
-  double hooks = 0;
+  double hooks = markerCost(stats, cycles);
   auto figure = [](double count, double avg, double max) {
     Json f{Json::Object{}};
     f.set("count", Json{count});
@@ -307,7 +315,6 @@ Json phaseFigures(const Json& stats, bool cycles) {
   if (!cycles) {
     const Json* ns = stats.find("phases_ns");
     if (!ns) return phases;
-    if (const Json* empty = ns->find("hooks_only")) hooks = empty->number("avg").value_or(0);
     for (const char* name : kNames) {
       if (const Json* p = ns->find(name)) {
         phases.set(name, figure(p->number("count").value_or(0), p->number("avg").value_or(0) - hooks,
@@ -318,7 +325,6 @@ Json phaseFigures(const Json& stats, bool cycles) {
     const Json* emulator = stats.find("phases_cycles");
     const Json* byId = emulator ? emulator->find("phases") : nullptr;
     if (!byId) return phases;
-    if (const Json* empty = byId->find("4")) hooks = empty->number("min_cycles").value_or(0);
     for (int id = 1; id <= 3; ++id) {
       const Json* p = byId->find(std::to_string(id));
       if (!p) continue;
@@ -348,6 +354,7 @@ std::optional<Json> mazeSummary(const RunOptions& r, const Json& stats, const fs
   }
   summary.set("phase_unit", Json{std::string(cycles ? "emulator cycles" : "ns")});
   summary.set("phases", phaseFigures(stats, cycles));
+  summary.set("phase_marker_cost", Json{markerCost(stats, cycles)});
   return summary;
 }
 

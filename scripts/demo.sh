@@ -1,23 +1,50 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the main job on the paper's maze agent: check it,
-# print its static bounds, compile it for the RP2040, and run it on a
-# deterministic stub maze on the host and in the emulated RP2040.
+# Sets up, builds and runs the main job: the paper's maze agent, unchanged,
+# checked, analysed and compiled for the RP2040, then solving the paper's
+# maze in the simulation, on the host and as Thumb code in the emulated
+# RP2040. Leaves the summaries and the picture in build/demo/.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
 "$root/scripts/build.sh" "$root/build"
 aslc=$root/build/driver/aslc
-maze=$root/examples/maze/maze.asl
-"$aslc" check --board pololu-3pi-2040 "$maze"
-"$aslc" analyze --board pololu-3pi-2040 "$maze"
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+agent=$root/examples/maze/maze.asl
+maze=${1:-$root/examples/maze/mazes/paper.txt}
+out=$root/build/demo
+mkdir -p "$out"
+name=$(basename "$maze" .txt)
+
+"$aslc" check --board pololu-3pi-2040 "$agent"
+"$aslc" analyze --board pololu-3pi-2040 -w "$agent"
 echo
 echo "== the agent object for the RP2040 (Thumb code, static RAM)"
-"$aslc" compile --board pololu-3pi-2040 --target rp2040 -o "$out/maze.o" -w "$maze"
+"$aslc" compile --board pololu-3pi-2040 --target rp2040 -o "$out/maze.o" -w "$agent"
 arm-none-eabi-size "$out/maze.o"
-for target in host rp2040; do
-  echo
-  echo "== run on the stub maze, target $target (20 episodes of 50 intersections)"
-  "$aslc" run --board pololu-3pi-2040 --target "$target" --env "$root/bench/maze/stub-maze.c" -w "$maze"
-done
+
+echo
+echo "== $name maze, on the host"
+"$aslc" run --board pololu-3pi-2040 --env maze --maze "$maze" -w "$agent" \
+  --summary "$out/$name-host.json" --picture "$out/$name.svg"
+echo
+echo "== $name maze, as Thumb code in the emulated RP2040 (progress lines left out)"
+ASLC_MAZE_QUIET=1 "$aslc" run --board pololu-3pi-2040 --env maze --maze "$maze" -w "$agent" --target rp2040 \
+  --summary "$out/$name-rp2040.json"
+
+echo
+node - "$out/$name-host.json" "$out/$name-rp2040.json" <<'JS'
+const fs = require('fs');
+const [host, rp] = process.argv.slice(2).map((f) => JSON.parse(fs.readFileSync(f, 'utf8')));
+const same = JSON.stringify(host.path) === JSON.stringify(rp.path);
+console.log(`goal reached: host ${host.reached_goal}, rp2040 ${rp.reached_goal}; the same path on both: ${same}`);
+console.log(`maze time ${host.sim_time_s} s, ${host.reasoning_cycles} reasoning cycles, ${host.path.length} stops` +
+            `  (the paper: 59 s, 287 cycles)`);
+const row = (p) => `${p.avg.toFixed(1).padStart(9)} avg ${String(p.max).padStart(8)} max`;
+console.log('phase                       host ns                      rp2040 emulator cycles');
+for (const k of ['belief_update', 'plan_selection', 'intention_execution']) {
+  console.log(`${k.padEnd(20)} ${row(host.phases[k])}    ${row(rp.phases[k])}`);
+}
+console.log('(the paper, on the robot: belief update 0.004 ms avg, plan selection 0.024 ms avg)');
+if (!same || !host.reached_goal || !rp.reached_goal) process.exit(1);
+JS
+echo
+echo "picture of the run: $out/$name.svg"

@@ -73,8 +73,9 @@ __attribute__((weak)) void environment_end(void) {}
 
 int main(void) {
   /* Phase 4 measures a phase with nothing in it: what the hooks themselves
-   * cost, which is inside every phase's figure. */
-  for (int k = 0; k < 4; ++k) {
+   * cost, which is inside every phase's figure (its minimum: the first
+   * calls of a clock may be slow). */
+  for (int k = 0; k < 16; ++k) {
     aslc_hook_phase(4);
     aslc_hook_phase(ASLC_PHASE_NONE);
   }

@@ -25,7 +25,7 @@ _Noreturn void platform_exit(int status) { exit(status); }
 
 /* Per phase (1 belief update, 2 plan selection, 3 intention step). */
 static struct {
-  uint64_t count, total_ns, max_ns;
+  uint64_t count, total_ns, min_ns, max_ns;
 } phases[5];
 static unsigned current;
 static uint64_t started;
@@ -43,6 +43,7 @@ void platform_phase(unsigned phase) {
     phases[current].count++;
     phases[current].total_ns += spent;
     if (spent > phases[current].max_ns) phases[current].max_ns = spent;
+    if (phases[current].count == 1 || spent < phases[current].min_ns) phases[current].min_ns = spent;
   }
   current = phase;
   started = t;
@@ -54,9 +55,9 @@ void platform_phase_report(void) {
   int used = snprintf(text, sizeof text, ",\"phases_ns\":{");
   for (unsigned k = 1; k < 5; ++k) {
     double avg = phases[k].count ? (double)phases[k].total_ns / (double)phases[k].count : 0.0;
-    used += snprintf(text + used, sizeof text - (size_t)used, "%s\"%s\":{\"count\":%llu,\"avg\":%.1f,\"max\":%llu}",
+    used += snprintf(text + used, sizeof text - (size_t)used, "%s\"%s\":{\"count\":%llu,\"avg\":%.1f,\"min\":%llu,\"max\":%llu}",
                      k > 1 ? "," : "", names[k], (unsigned long long)phases[k].count, avg,
-                     (unsigned long long)phases[k].max_ns);
+                     (unsigned long long)phases[k].min_ns, (unsigned long long)phases[k].max_ns);
   }
   used += snprintf(text + used, sizeof text - (size_t)used, "}");
   platform_write(PLATFORM_STATS_FD, text, (unsigned)used);
