@@ -7,6 +7,8 @@
 #                         left-hand-rule walk, exit 0, the picture is an SVG
 # maze.TARGET.no-line     follow_segment facing no line fails and the agent
 #                         sees the failure
+# maze.TARGET.low-level-api  percepts with arguments and int-argument actions
+#                         (through the emulator's environment link on rp2040)
 # The reference walker is a separate, small reading of the maze spec
 # (left_hand_walk.cpp), so the simulation is not checked against itself.
 add_executable(left_hand_walk left_hand_walk.cpp)
@@ -40,4 +42,11 @@ foreach(target host rp2040)
     ${target} ${maze_out}/${target}/no-line
     --exit 6 --stdout ${CMAKE_CURRENT_SOURCE_DIR}/no-line.out
     --reached false --path "[[0,0],[0,3]]" --picture no)
+endforeach()
+
+foreach(target host rp2040)
+  maze_test(${target}.low-level-api bash ${CMAKE_CURRENT_SOURCE_DIR}/run-maze.sh
+    $<TARGET_FILE:aslc> ${CMAKE_CURRENT_SOURCE_DIR}/low-level.asl ${CMAKE_CURRENT_SOURCE_DIR}/corner.txt
+    ${target} ${maze_out}/${target}/low-level-api
+    --stdout ${CMAKE_CURRENT_SOURCE_DIR}/low-level.out --reached true --path "[[0,0],[0,3],[2,3]]")
 endforeach()
