@@ -2,6 +2,7 @@
 // Runs a bare-metal Thumb program (an ELF linked with rp2040.ld) in the
 // rp2040js RP2040 emulator, with semihosting I/O and per-phase cycle counts.
 //   node run.mjs ELF [--max-cycles N] [--phases OUT.json] [--environment PROGRAM]
+//                    [--profile OUT.json]
 // Exit status: the program's own (semihosting exit), 2 usage or bad ELF,
 // 124 --max-cycles reached, 125 the program did something the emulator
 // cannot run (see docs/targets.md).
@@ -42,13 +43,14 @@ class Stop extends Error {
 }
 
 function parseArgs(argv) {
-  const usage = 'usage: run.mjs ELF [--max-cycles N] [--phases OUT.json] [--environment PROGRAM]';
-  const options = { elf: null, maxCycles: Infinity, phases: null, environment: null };
+  const usage = 'usage: run.mjs ELF [--max-cycles N] [--phases OUT.json] [--environment PROGRAM] [--profile OUT.json]';
+  const options = { elf: null, maxCycles: Infinity, phases: null, environment: null, profile: null };
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i];
     if (arg === '--max-cycles' && /^[0-9]+$/.test(argv[i + 1] ?? '')) options.maxCycles = Number(argv[++i]);
     else if (arg === '--phases' && argv[i + 1] !== undefined) options.phases = argv[++i];
     else if (arg === '--environment' && argv[i + 1] !== undefined) options.environment = argv[++i];
+    else if (arg === '--profile' && argv[i + 1] !== undefined) options.profile = argv[++i];
     else if (!arg.startsWith('-') && options.elf === null) options.elf = arg;
     else throw new Stop(EXIT_USAGE, `bad argument '${arg}'\n${usage}`);
   }
@@ -176,6 +178,7 @@ async function run(options) {
   const phases = new Phases();
   const environment = options.environment ? new Environment(options.environment) : null;
   let environmentCall = null; // a SYS_ENVIRONMENT call the loop answers after its instruction
+  const profile = options.profile ? {} : null;
   let result = null; // a Stop once the run is over
   const finish = (status, message) => {
     result ??= new Stop(status, message);
@@ -250,6 +253,12 @@ async function run(options) {
       const nanos = clock.nanosToNextAlarm;
       clock.tick(nanos);
       core.cycles += Math.ceil(nanos / nanosPerCycle);
+    } else if (profile) {
+      // Cycles per instruction address, per phase (0: outside the phases).
+      const [pc, before, phase] = [core.PC >>> 0, core.cycles, phases.current];
+      clock.tick(core.executeInstruction() * nanosPerCycle);
+      const counts = (profile[phase] ??= new Map());
+      counts.set(pc, (counts.get(pc) ?? 0) + core.cycles - before);
     } else {
       clock.tick(core.executeInstruction() * nanosPerCycle);
     }
@@ -280,6 +289,15 @@ async function run(options) {
   }
 
   if (environment) await environment.close();
+  if (profile) {
+    const byPhase = Object.fromEntries(
+      Object.entries(profile).map(([phase, counts]) => [phase, Object.fromEntries([...counts].map(([pc, n]) => [hex(pc), n]))]));
+    try {
+      writeFileSync(options.profile, JSON.stringify(byPhase) + '\n');
+    } catch (e) {
+      throw new Stop(EXIT_USAGE, `cannot write ${options.profile}: ${e.message}`);
+    }
+  }
   if (options.phases) {
     const markerCycles = MARK_SETUP_CYCLES + MARK_STORE_CYCLES;
     const report = { exit_status: result.status, cycles: core.cycles, marker_cycles: markerCycles, phases };
