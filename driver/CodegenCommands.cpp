@@ -82,18 +82,12 @@ enum class Emit { Object, Assembly, Llvm, Header };
 struct Request {
   bool run = false;
   bool help = false;
-  analysis::Target target = analysis::Target::Rp2040;
-  std::string agentPath;
+  RunOptions agent;  // its target, optimization and agent file serve `compile` too
   std::vector<std::string> interfacePaths;
   std::string board;
   std::string output;
   Emit emit = Emit::Object;
-  codegen::OptLevel opt = codegen::OptLevel::Os;
   std::string name;
-  std::string env = "none";
-  std::uint64_t maxCycles = 1000000;
-  std::string statsPath;
-  std::string maze, summary, picture;
   bool verify = false;
   DiagnosticFlags diagnostics;
 };
@@ -133,11 +127,12 @@ Request parseArguments(Arguments& args, bool run) {
                                                          "-O1", "-O2", "-Os", "--name", "--verify", "--help", "--color",
                                                          "--diagnostics-format", "--error-limit", "-Werror"};
   static constexpr std::string_view kRunOptions[] = {"--interface", "--board", "--target", "--env", "--max-cycles",
-                                                     "--stats", "--maze", "--summary", "--picture", "-O0", "-O1", "-O2", "-Os", "--help", "--color",
+                                                     "--stats", "--maze", "--summary", "--picture", "-O0", "-O1", "-O2", "-Os",
+                                                     "--help", "--color",
                                                      "--diagnostics-format", "--error-limit", "-Werror"};
   Request r;
   r.run = run;
-  if (run) r.target = analysis::Target::Host;
+  r.agent.target = run ? analysis::Target::Host : analysis::Target::Rp2040;
   while (!args.done()) {
     if (args.flag("--help") || args.flag("-h")) {
       r.help = true;
@@ -149,17 +144,17 @@ Request parseArguments(Arguments& args, bool run) {
     } else if (auto board = args.value("--board")) {
       r.board = *board;
     } else if (auto target = args.value("--target")) {
-      if (*target == "rp2040") r.target = analysis::Target::Rp2040;
-      else if (*target == "host") r.target = analysis::Target::Host;
+      if (*target == "rp2040") r.agent.target = analysis::Target::Rp2040;
+      else if (*target == "host") r.agent.target = analysis::Target::Host;
       else throw UsageError{"invalid value '" + *target + "' for --target; expected rp2040 or host"};
     } else if (args.flag("-O0")) {
-      r.opt = codegen::OptLevel::O0;
+      r.agent.opt = codegen::OptLevel::O0;
     } else if (args.flag("-O1")) {
-      r.opt = codegen::OptLevel::O1;
+      r.agent.opt = codegen::OptLevel::O1;
     } else if (args.flag("-O2")) {
-      r.opt = codegen::OptLevel::O2;
+      r.agent.opt = codegen::OptLevel::O2;
     } else if (args.flag("-Os")) {
-      r.opt = codegen::OptLevel::Os;
+      r.agent.opt = codegen::OptLevel::Os;
     } else if (auto out = !run ? args.value("-o") : std::nullopt) {
       r.output = *out;
     } else if (auto emit = !run ? args.value("--emit") : std::nullopt) {
@@ -179,36 +174,36 @@ Request parseArguments(Arguments& args, bool run) {
         throw UsageError{"invalid value '" + *env + "' for --env; expected none, stub, maze or a FILE.c"};
       }
       if (file && !fs::is_regular_file(*env)) throw UsageError{"environment file '" + *env + "' not found"};
-      r.env = *env;
+      r.agent.env = *env;
     } else if (auto cycles = run ? args.value("--max-cycles") : std::nullopt) {
-      r.maxCycles = parseCount(*cycles, "--max-cycles");
+      r.agent.maxCycles = parseCount(*cycles, "--max-cycles");
     } else if (auto stats = run ? args.value("--stats") : std::nullopt) {
-      r.statsPath = *stats;
+      r.agent.stats = *stats;
     } else if (auto maze = run ? args.value("--maze") : std::nullopt) {
-      r.maze = *maze;
+      r.agent.maze = *maze;
     } else if (auto summary = run ? args.value("--summary") : std::nullopt) {
-      r.summary = *summary;
+      r.agent.summary = *summary;
     } else if (auto picture = run ? args.value("--picture") : std::nullopt) {
-      r.picture = *picture;
+      r.agent.picture = *picture;
     } else if (args.peek().size() > 1 && args.peek()[0] == '-') {
       args.unknown(run ? std::span<const std::string_view>(kRunOptions) : std::span<const std::string_view>(kCompileOptions));
-    } else if (r.agentPath.empty()) {
-      r.agentPath = args.take();
+    } else if (r.agent.agentPath.empty()) {
+      r.agent.agentPath = args.take();
     } else {
-      throw UsageError{"more than one agent file given ('" + r.agentPath + "' and '" + args.peek() + "')"};
+      throw UsageError{"more than one agent file given ('" + r.agent.agentPath + "' and '" + args.peek() + "')"};
     }
   }
   if (r.help) return r;
-  if (r.agentPath.empty()) throw UsageError{"no agent file given"};
+  if (r.agent.agentPath.empty()) throw UsageError{"no agent file given"};
   if (!run && r.output.empty() && !r.verify) throw UsageError{"no output file given (-o OUT)"};
-  if (r.env == "maze" && r.maze.empty()) throw UsageError{"--env maze needs a maze file (--maze FILE)"};
-  if (r.env != "maze") {
-    for (const auto& [given, option] : {std::pair{r.maze, "--maze"}, {r.summary, "--summary"}, {r.picture, "--picture"}}) {
+  if (r.agent.env == "maze" && r.agent.maze.empty()) throw UsageError{"--env maze needs a maze file (--maze FILE)"};
+  if (r.agent.env != "maze") {
+    for (const auto& [given, option] : {std::pair{r.agent.maze, "--maze"}, {r.agent.summary, "--summary"}, {r.agent.picture, "--picture"}}) {
       if (!given.empty()) throw UsageError{std::string(option) + " is an option of --env maze"};
     }
   }
   if (!r.board.empty()) r.interfacePaths.insert(r.interfacePaths.begin(), boardInterface(r.board));
-  if (r.name.empty()) r.name = defaultName(r.agentPath);
+  if (r.name.empty()) r.name = defaultName(r.agent.agentPath);
   return r;
 }
 
@@ -222,16 +217,16 @@ int command(Arguments& args, bool run) {
   DiagnosticSink sink(sources, r.diagnostics, r.verify);
   DiagnosticEngine& diags = sink.engine();
   Frontend front;
-  runFrontend(r.agentPath, r.interfacePaths, false, r.target, sources, diags, front);
+  runFrontend(r.agent.agentPath, r.interfacePaths, false, r.agent.target, sources, diags, front);
   std::optional<codegen::AgentModel> model;
   if (front.bounds && front.bounds->complete && !diags.hasErrors()) {
     model = codegen::lowerAgent(*front.program, *front.bounds, r.name, diags);
   }
-  if (model && run && r.env == "maze") checkMazeFile(r.maze, sources, diags);
+  if (model && run && r.agent.env == "maze") checkMazeFile(r.agent.maze, sources, diags);
   if (model && !run && !r.verify && !diags.hasErrors()) {
     std::string error;
-    bool ok = r.emit == Emit::Header ? writeHeaderTo(*model, r.agentPath, r.output, error)
-              : generateTo(*model, r.target, r.opt,
+    bool ok = r.emit == Emit::Header ? writeHeaderTo(*model, r.agent.agentPath, r.output, error)
+              : generateTo(*model, r.agent.target, r.agent.opt,
                            r.emit == Emit::Object     ? codegen::OutputKind::Object
                            : r.emit == Emit::Assembly ? codegen::OutputKind::Assembly
                                                       : codegen::OutputKind::LlvmIr,
@@ -246,8 +241,7 @@ int command(Arguments& args, bool run) {
   if (r.verify) return sink.verified(front.files) ? kSuccess : kErrors;
   if (!model || diags.hasErrors()) return kErrors;
   if (!run) return kSuccess;
-  RunOptions options{r.target, r.opt, r.agentPath, r.env, r.maze, r.summary, r.picture, r.maxCycles, r.statsPath};
-  return runAgent(options, *model);
+  return runAgent(r.agent, *model);
 }
 
 }  // namespace
