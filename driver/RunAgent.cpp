@@ -163,14 +163,14 @@ bool writeFile(const fs::path& path, const std::string& text) {
   return static_cast<bool>(out);
 }
 
-// The C sources and include folder of a built-in environment (environments/NAME).
+// The C sources and include folder of a built-in environment (targets/host/NAME).
 struct BuiltinEnvironment {
   std::vector<std::string> sources;
   std::string include;
 };
 
 BuiltinEnvironment mazeEnvironment() {
-  fs::path dir = fs::path(environmentsDirectory()) / "maze";
+  fs::path dir = fs::path(targetsDirectory()) / "host" / "maze";
   BuiltinEnvironment env{{}, "-I" + dir.string()};
   for (const char* file : {"maze.c", "robot.c", "report.c", "board.c"}) env.sources.push_back((dir / file).string());
   return env;

@@ -31,7 +31,7 @@ bool generateTo(const codegen::AgentModel& model, analysis::Target target, codeg
 bool writeHeaderTo(const codegen::AgentModel& model, const std::string& source, const std::string& path,
                    std::string& error);
 
-// Checks a maze file (environments/maze/maze.h), reporting its first error.
+// Checks a maze file (targets/host/maze/maze.h), reporting its first error.
 bool checkMazeFile(const std::string& path, SourceManager& sources, DiagnosticEngine& diags);
 
 // Returns the exit status of `aslc run`.

@@ -1,4 +1,4 @@
-// Where the board and target descriptions and the environments live.
+// Where the boards, the targets and the host simulations live.
 #pragma once
 
 #include <cstdlib>
@@ -11,13 +11,6 @@ namespace aslc::driver {
 inline std::string targetsDirectory() {
   if (const char* dir = std::getenv("ASLC_TARGETS_DIR")) return dir;
   return ASLC_SOURCE_TARGETS_DIR;
-}
-
-// environments/ (the simulations `aslc run --env NAME` links), unless
-// ASLC_ENVIRONMENTS_DIR names another.
-inline std::string environmentsDirectory() {
-  if (const char* dir = std::getenv("ASLC_ENVIRONMENTS_DIR")) return dir;
-  return ASLC_SOURCE_ENVIRONMENTS_DIR;
 }
 
 }  // namespace aslc::driver
