@@ -8,6 +8,7 @@
 #include "analysis/BeliefBounds.h"
 #include "analysis/Declarations.h"
 #include "analysis/Explorer.h"
+#include "analysis/ForLoops.h"
 
 namespace aslc::analysis {
 
@@ -257,6 +258,9 @@ void sizeMemory(Bounds& b) {
   b.ram.push_back({"agent state", 1, kStateBytes, 0});
   b.ram.push_back({"event queue", b.events, eventSlotBytes(b.eventCells), 0});
   b.ram.push_back({"intentions", b.intentions, intentionSlotBytes(b.stackDepth, b.frameCells), runQueueBytes(b.intentions)});
+  if (!b.solver.empty()) {
+    b.ram.push_back({"rule solver", 1, solverBytes(b.solver.cells, b.solver.nodes, b.solver.choices), 0});
+  }
   for (const BeliefBound& belief : b.beliefs) {
     if (belief.count == 0) continue;
     b.ram.push_back({"beliefs " + belief.signature.str(), belief.count, beliefSlotBytes(belief.cellsEach), kBeliefCountBytes});
@@ -304,6 +308,7 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   for (const InitialGoal& g : program.agent().initialGoals) b.eventCells = std::max(b.eventCells, cellsOf(*g.literal) - 1);
   for (const Belief& belief : program.agent().beliefs) b.eventCells = std::max(b.eventCells, cellsOf(*belief.literal) - 1);
   for (const Signature& p : percepts) b.eventCells = std::max(b.eventCells, static_cast<unsigned>(p.arity));
+  b.solver = solverSize(program);
 
   ExplorationLimits limits;
   auto eventsBudget = declarations.budgets.find("events");
@@ -413,6 +418,15 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
 
   b.beliefs = boundBeliefs(program, declarations, percepts, sources, diags, b.complete);
   for (const BeliefBound& belief : b.beliefs) b.beliefsTotal += belief.count;
+  // A frame also keeps the solutions of its plan's `for` loops, which the
+  // belief bounds bound.
+  for (const PlanCode& plan : code) {
+    std::size_t cells = plan.variables;
+    for (const ForLoop& loop : forLoops(program.agent().plans[plan.planIndex], plan.variables, program, b.beliefs)) {
+      cells += loop.cells();
+    }
+    b.frameCells = std::max(b.frameCells, static_cast<unsigned>(cells));
+  }
   sizeMemory(b);
   if (b.complete) checkBudgets(b, declarations, diags);
   return b;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analysis/Program.h"
+#include "analysis/Rules.h"
 #include "support/Diagnostics.h"
 
 namespace aslc::analysis {
@@ -38,6 +39,16 @@ constexpr std::uint64_t runQueueBytes(std::uint64_t intentions) {
   return (2 * intentions + kAlignment - 1) / kAlignment * kAlignment;
 }
 constexpr std::uint64_t beliefSlotBytes(std::uint64_t cells) { return cells * kCellBytes; }
+// The rule solver (runtime/src/solver.c): its stack tops, then the clauses'
+// variables, the goals to prove, the choice points and a 16-bit trail entry
+// per variable cell. None without rules.
+inline constexpr std::uint64_t kSolverNodeBytes = 16;
+inline constexpr std::uint64_t kSolverChoiceBytes = 20;
+constexpr std::uint64_t solverBytes(std::uint64_t cells, std::uint64_t nodes, std::uint64_t choices) {
+  if (cells + nodes + choices == 0) return 0;
+  return 8 + cells * kCellBytes + nodes * kSolverNodeBytes + choices * kSolverChoiceBytes +
+         (2 * cells + kAlignment - 1) / kAlignment * kAlignment;
+}
 }  // namespace storage
 
 struct BeliefBound {
@@ -64,6 +75,7 @@ struct Bounds {
   unsigned events = 0;
   unsigned frameCells = 0;  // term storage per frame
   unsigned eventCells = 0;  // arguments per queued event
+  SolverSize solver;        // the rule solver's stacks
   std::vector<BeliefBound> beliefs;
   unsigned beliefsTotal = 0;
   std::vector<StructureSize> ram;

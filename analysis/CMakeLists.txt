@@ -4,9 +4,11 @@ aslc_library(aslc_analysis
   Bounds.cpp
   Declarations.cpp
   Explorer.cpp
+  ForLoops.cpp
   PlanSteps.cpp
   Program.cpp
   Report.cpp
+  Rules.cpp
   NameAndTypeCheck.cpp
   PlanCheck.cpp
   PlanCheckTerms.cpp)

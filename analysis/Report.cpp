@@ -81,6 +81,11 @@ void printBoundsText(const Bounds& b, const std::string& file, std::ostream& out
     const StructureSize* s = structure(b, "beliefs " + belief.signature.str());
     row("  " + belief.signature.str(), std::to_string(belief.count), s ? std::to_string(s->bytes()) : "0", belief.why);
   }
+  if (const StructureSize* solver = structure(b, "rule solver")) {
+    row("rule solver", "", std::to_string(solver->bytes()),
+        std::to_string(b.solver.cells) + " cells, " + std::to_string(b.solver.nodes) + " goals, " +
+            std::to_string(b.solver.choices) + " choice points (rules " + std::to_string(kRuleDepth) + " deep)");
+  }
   const StructureSize* agent = structure(b, "agent state");
   row("agent state", "", agent ? std::to_string(agent->bytes()) : "-", "");
   row("total RAM", "", std::to_string(b.ramBytes), "");

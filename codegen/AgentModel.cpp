@@ -4,6 +4,8 @@
 #include <cstring>
 #include <set>
 
+#include "analysis/ForLoops.h"
+#include "analysis/Rules.h"
 #include "frontend/AstWalk.h"
 
 namespace aslc::codegen {
@@ -61,12 +63,13 @@ class Lowerer {
     model_.stackCapacity = bounds_.stackDepth;
     model_.frameCells = bounds_.frameCells;
     model_.ramBytes = bounds_.ramBytes;
+    model_.solver = bounds_.solver;
     const Agent& agent = program_.agent();
     // Storage for every predicate the analysis sized, in its order.
     for (const analysis::BeliefBound& b : bounds_.beliefs) {
       if (b.count > 0) predicate(b.signature);
     }
-    for (const Rule& rule : agent.rules) unsupported(rule.range, "a rule", "rules are handled by the analyses only");
+    lowerRules();
     for (std::size_t i = 0; i < agent.plans.size(); ++i) {
       auto key = analysis::keyOf(agent.plans[i].trigger);
       if (!key) continue;
@@ -330,6 +333,12 @@ class Lowerer {
         unsupported(term.range, "this condition", "a query needs a known predicate");
         return q;
       }
+      if (rules_.contains(*sig)) {
+        q->kind = Query::Kind::Rule;
+        q->pattern = {static_cast<std::uint32_t>(model_.pool.size()), 1};
+        encodeGoal(term, vars, model_.pool);
+        return q;
+      }
       q->kind = Query::Kind::Belief;
       q->predicate = predicate(*sig);
       q->pattern = pattern(l->args, &vars);
@@ -337,6 +346,90 @@ class Lowerer {
     }
     unsupported(term.range, "this condition", "a condition is a belief, a relation, or a combination with & | not");
     return q;
+  }
+
+  // ------------------------------------------------------------ rules
+
+  // Numbers every rule predicate first (bodies call each other), then
+  // lowers the clauses, each rule's in source order.
+  void lowerRules() {
+    const Agent& agent = program_.agent();
+    auto byPredicate = analysis::rulesOf(agent);
+    std::set<Signature> believed;
+    for (const analysis::BeliefBound& b : bounds_.beliefs) {
+      if (b.count > 0) believed.insert(b.signature);
+    }
+    for (const auto& [sig, clauses] : byPredicate) {
+      if (believed.contains(sig)) {
+        unsupported(agent.rules[clauses.front()].range, "a rule for the belief '" + sig.str() + "'",
+                    "a predicate is either rules or beliefs");
+      }
+      rules_.emplace(sig, static_cast<std::uint32_t>(model_.rules.size()));
+      model_.rules.push_back({sig, 0, 0});
+    }
+    for (RuleModel& rule : model_.rules) {
+      rule.first = static_cast<std::uint16_t>(model_.clauses.size());
+      for (std::size_t k : byPredicate.at(rule.signature)) model_.clauses.push_back(lowerClause(agent.rules[k]));
+      rule.count = static_cast<std::uint16_t>(model_.clauses.size() - rule.first);
+    }
+  }
+
+  ClauseModel lowerClause(const Rule& rule) {
+    Variables vars;
+    auto add = [&](const std::string& name, SourceRange) { vars.emplace(name, static_cast<std::uint32_t>(vars.size())); };
+    forEachVariable(*rule.head, add);
+    if (rule.body) forEachVariable(*rule.body, add);
+    ClauseModel clause;
+    clause.variables = static_cast<unsigned>(vars.size());
+    const auto* head = rule.head->as<Literal>();
+    if (head && head->hasAnnotations) unsupported(rule.range, "an annotated rule head", "annotations are not compiled yet");
+    if (head) clause.head = pattern(head->args, &vars);
+    clause.body = {static_cast<std::uint32_t>(model_.pool.size()), 1};
+    if (rule.body) encodeGoal(*rule.body, vars, model_.pool);
+    else model_.pool.push_back({kOp, 0, 1, kTrue});
+    return clause;
+  }
+
+  // A query as the solver's goal pattern: connectives as kOp cells, a
+  // belief literal as kBelief (value: the predicate), a rule call as kCall
+  // (value: the rule), each followed by its arguments; relations as encode().
+  void encodeGoal(const Term& term, const Variables& vars, std::vector<Cell>& out) {
+    std::size_t at = out.size();
+    auto finish = [&](std::uint8_t tag, std::uint8_t arity, std::uint32_t value) {
+      std::size_t size = out.size() - at;
+      if (size > 0xFFFF) unsupported(term.range, "a query this large", "a term has at most 65535 cells");
+      out[at] = {tag, arity, static_cast<std::uint16_t>(size), value};
+    };
+    const auto* b = term.as<Binary>();
+    if (b && (b->op == BinaryOp::And || b->op == BinaryOp::Or)) {
+      out.push_back({});
+      encodeGoal(*b->lhs, vars, out);
+      encodeGoal(*b->rhs, vars, out);
+      return finish(kOp, 2, b->op == BinaryOp::And ? kAnd : kOr);
+    }
+    if (const auto* u = term.as<Unary>(); u && u->op == UnaryOp::Not) {
+      out.push_back({});
+      encodeGoal(*u->operand, vars, out);
+      return finish(kOp, 1, kNot);
+    }
+    const auto* l = term.as<Literal>();
+    if (!l || b) return encode(term, &vars, out);
+    if (l->functorKind == FunctorKind::True || l->functorKind == FunctorKind::False) {
+      out.push_back({kOp, 0, 1, l->functorKind == FunctorKind::True ? kTrue : kFalse});
+      return;
+    }
+    if (l->hasAnnotations) unsupported(term.range, "an annotated belief query", "annotations are not compiled yet");
+    auto sig = signatureOf(*l);
+    if (!sig || l->args.size() > 255) {
+      unsupported(term.range, "this condition", "a query needs a known predicate of at most 255 arguments");
+      out.push_back({kOp, 0, 1, kFalse});
+      return;
+    }
+    out.push_back({});
+    for (const TermPtr& a : l->args) encode(*a, &vars, out);
+    auto rule = rules_.find(*sig);
+    if (rule != rules_.end()) return finish(kCall, static_cast<std::uint8_t>(l->args.size()), rule->second);
+    finish(kBelief, static_cast<std::uint8_t>(l->args.size()), predicate(*sig));
   }
 
   // ------------------------------------------------------------ plans
@@ -354,6 +447,8 @@ class Lowerer {
     if (plan.context) forEachVariable(*plan.context, add);
     if (plan.body) forEachVariable(*plan.body, add);
     m.variables = static_cast<unsigned>(vars.size());
+    loops_ = analysis::forLoops(plan, vars.size(), program_, bounds_.beliefs);
+    for (const analysis::ForLoop& loop : loops_) m.loopCells += loop.cells();
     if (!kindOf(key)) unsupported(plan.trigger.range, "this trigger", "the profile check rejects it");
     if (const auto* l = plan.trigger.literal->as<Literal>()) {
       if (l->hasAnnotations) unsupported(plan.trigger.range, "an annotated trigger", "annotations are not compiled yet");
@@ -442,10 +537,6 @@ class Lowerer {
         beliefTarget();
         return;
       case StepKind::Branch: {
-        if (f.kind == FormulaKind::For) {
-          unsupported(f.range, "a 'for' loop", "iteration over solutions is not compiled yet");
-          return;
-        }
         const Term* condition = nullptr;
         for (const ConditionalBody& branch : f.branches) {
           if (f.kind != FormulaKind::If || (branch.range.begin == step.range.begin && branch.range.end == step.range.end)) {
@@ -461,6 +552,14 @@ class Lowerer {
           });
           s.resetVars.assign(local.begin(), local.end());
         }
+        if (f.kind == FormulaKind::For) {
+          auto loop = std::find_if(loops_.begin(), loops_.end(), [&](const analysis::ForLoop& l) { return l.formula == &f; });
+          if (loop == loops_.end()) return;
+          LoopModel model{loop->offset, loop->capacity, {}};
+          for (const std::string& name : loop->stored) model.stored.push_back(vars.at(name));
+          for (const std::string& name : loop->locals) s.resetVars.push_back(vars.at(name));
+          s.loop = std::move(model);
+        }
         s.onTrue = resolve(step.targets[0]);
         s.onFalse = resolve(step.targets[1]);
         return;
@@ -471,10 +570,10 @@ class Lowerer {
   // The storage the code needs must be what the analysis sized.
   void checkStorage() {
     unsigned variables = 0;
-    for (const PlanModel& p : model_.plans) variables = std::max(variables, p.variables);
+    for (const PlanModel& p : model_.plans) variables = std::max(variables, p.variables + p.loopCells);
     if (variables > model_.frameCells) {
       diags_.report(DiagId::CodegenFailed, {},
-                    {"internal error: plans need " + std::to_string(variables) + " variable slots, the analysis sized " +
+                    {"internal error: plans need " + std::to_string(variables) + " frame cells, the analysis sized " +
                      std::to_string(model_.frameCells)});
       ok_ = false;
     }
@@ -494,7 +593,9 @@ class Lowerer {
   std::map<std::string, std::uint32_t> atoms_, strings_;
   std::map<TriggerKey, std::uint16_t> triggers_;
   std::map<Signature, std::uint32_t> predicates_;
+  std::map<Signature, std::uint32_t> rules_;  // rule predicates: their index in model_.rules
   std::map<std::string, std::uint32_t> firstUse_;  // the plan's variables: where each first occurs
+  std::vector<analysis::ForLoop> loops_;           // the plan's `for` loops
   std::set<Signature> changedByBody_;              // predicates a plan body adds or removes
 };
 
@@ -526,7 +627,7 @@ std::vector<const InterfaceDecl*> perceptsPolled(const AgentModel& model) {
 }
 
 std::uint64_t StorageSizes::total() const {
-  std::uint64_t sum = state + events + runQueue + intentions;
+  std::uint64_t sum = state + events + runQueue + intentions + solver;
   for (std::uint64_t b : beliefs) sum += b;
   return sum;
 }
@@ -540,6 +641,7 @@ StorageSizes storageSizes(const AgentModel& m) {
   s.events = m.eventCapacity * eventSlotBytes(m.eventCells);
   s.runQueue = runQueueBytes(m.intentionCapacity);
   s.intentions = m.intentionCapacity * intentionSlotBytes(m.stackCapacity, m.frameCells);
+  s.solver = solverBytes(m.solver.cells, m.solver.nodes, m.solver.choices);
   for (const PredicateModel& p : m.predicates) {
     s.beliefs.push_back(p.capacity ? kBeliefCountBytes + p.capacity * beliefSlotBytes(p.cells) : 0);
   }

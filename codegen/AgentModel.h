@@ -29,11 +29,11 @@ struct Cell {
   std::uint32_t value = 0;
 };
 
-enum CellTag : std::uint8_t { kFree, kInt, kFloat, kAtom, kString, kStruct, kNil, kCons, kVar, kAnon, kOp };
+enum CellTag : std::uint8_t { kFree, kInt, kFloat, kAtom, kString, kStruct, kNil, kCons, kVar, kAnon, kOp, kBelief, kCall };
 enum OpCode : std::uint32_t {
   kAdd, kSub, kMul, kDiv, kIntDiv, kMod, kPow, kNeg,
   kLess, kLessEqual, kGreater, kGreaterEqual, kEqual, kNotEqual, kUnify,
-  kAnd, kOr, kNot
+  kAnd, kOr, kNot, kTrue, kFalse
 };
 enum TriggerKind : std::uint16_t { kAddBelief, kRemoveBelief, kAddGoal, kRemoveGoal, kAddTest };
 
@@ -61,12 +61,35 @@ struct TriggerModel {
   std::vector<std::uint16_t> plans;  // model plan indices, source order
 };
 
+// A rule predicate: its clauses are clauses[first .. first + count).
+struct RuleModel {
+  Signature signature;
+  std::uint16_t first = 0, count = 0;
+};
+
+// A clause as the runtime's solver runs it: its head's arguments and its
+// body, a goal pattern (kBelief, kCall and kOp cells) over its own variables.
+struct ClauseModel {
+  PatternRef head;
+  PatternRef body;
+  unsigned variables = 0;
+};
+
 // A context, an `if`/`while` condition or a test goal, compiled to a search.
 struct Query {
-  enum class Kind { True, False, Belief, Test, And, Or, Not } kind = Kind::True;
+  enum class Kind { True, False, Belief, Rule, Test, And, Or, Not } kind = Kind::True;
   std::uint32_t predicate = 0;  // Belief
-  PatternRef pattern;           // Belief: the arguments; Test: one relational expression
+  PatternRef pattern;           // Belief: the arguments; Rule: one kCall cell; Test: one relational expression
   std::unique_ptr<Query> lhs, rhs;
+};
+
+// A `for` head: the solutions of its query, found when the loop starts,
+// are kept in the frame from cell `offset` (analysis/ForLoops.h): a state
+// cell (the next solution + 1, 0 before the loop starts; the count), then
+// `capacity` solutions of the `stored` variables.
+struct LoopModel {
+  std::uint32_t offset = 0, capacity = 0;
+  std::vector<std::uint32_t> stored;
 };
 
 struct StepModel {
@@ -82,7 +105,9 @@ struct StepModel {
   std::unique_ptr<Query> query;           // Branch, Test
   // A `while` test: the variables the loop binds first, unbound again before
   // each test (Jason tests each iteration under the bindings from before the loop).
+  // A `for` head resets the loop's variables before each iteration too.
   std::vector<std::uint32_t> resetVars;
+  std::optional<LoopModel> loop;  // a `for` head
 };
 
 struct PlanModel {
@@ -90,6 +115,7 @@ struct PlanModel {
   PatternRef triggerArgs;
   std::unique_ptr<Query> context;  // null: none
   unsigned variables = 0;
+  unsigned loopCells = 0;  // after the variables: the `for` loops' solutions
   std::vector<StepModel> steps;
 };
 
@@ -108,7 +134,10 @@ struct AgentModel {
   std::vector<PlanModel> plans;
   std::vector<InitialModel> initialBeliefs;  // source order
   std::vector<InitialModel> initialGoals;
+  std::vector<RuleModel> rules;
+  std::vector<ClauseModel> clauses;
   // Storage, from the bounds.
+  analysis::SolverSize solver;
   unsigned eventCapacity = 0, eventCells = 0;
   unsigned intentionCapacity = 0, stackCapacity = 0, frameCells = 0;
   std::uint64_t ramBytes = 0;  // the analysis' figure, which the storage must match
@@ -127,7 +156,7 @@ std::vector<const InterfaceDecl*> perceptsPolled(const AgentModel& model);
 // The bytes of each storage structure, in the runtime's layout: what the
 // object's .bss holds. Their total must be the analysis' ram_bytes.
 struct StorageSizes {
-  std::uint64_t state, events, runQueue, intentions;
+  std::uint64_t state, events, runQueue, intentions, solver;
   std::vector<std::uint64_t> beliefs;  // per predicate
   std::uint64_t total() const;
 };

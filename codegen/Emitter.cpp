@@ -19,6 +19,7 @@ namespace {
 
 // Mirrors runtime/src/rt.h.
 enum Outcome : std::uint32_t { kContinue, kSuspend, kFail, kHalt, kStop };
+constexpr std::uint32_t kFaultTermTooLarge = 5;  // aslc_fault in runtime/include/aslc/agent.h
 constexpr std::uint32_t kTrailMax = 64;
 
 class Emitter {
@@ -99,6 +100,7 @@ class Emitter {
     events_ = storage("events", sizes.events);
     runQueue_ = storage("run_queue", sizes.runQueue);
     intentions_ = storage("intentions", sizes.intentions);
+    solver_ = storage("solver", sizes.solver);
     for (std::size_t k = 0; k < m_.predicates.size(); ++k) {
       beliefStores_.push_back(storage("beliefs_" + std::to_string(k), sizes.beliefs[k]));
     }
@@ -131,6 +133,12 @@ class Emitter {
     rtPostGoal_ = declare("aslc_rt_post_goal", i32_, {ptr_, i32_, ptr_, i32_, ptr_, i32_, i32_});
     rtPostGoal0_ = declare("aslc_rt_post_goal0", i32_, {ptr_, i32_, i32_, i32_});
     rtPerceptFlip_ = declare("aslc_rt_percept_flip", v, {ptr_, i32_, i32_});
+    rtFault_ = declare("aslc_rt_fault", v, {ptr_, i32_});
+    rtSolverReset_ = declare("aslc_rt_solver_reset", v, {ptr_});
+    rtSolverMark_ = declare("aslc_rt_solver_mark", i32_, {ptr_});
+    rtSolverCut_ = declare("aslc_rt_solver_cut", v, {ptr_, i32_});
+    rtRuleFirst_ = declare("aslc_rt_rule_first", i32_, {ptr_, ptr_, ptr_, ptr_});
+    rtRuleNext_ = declare("aslc_rt_rule_next", i32_, {ptr_, ptr_, ptr_});
   }
 
   Type* cType(ValueType t) {
@@ -232,15 +240,19 @@ class Emitter {
       case Query::Kind::Not: {
         // Negation as failure: a solution of the operand is a failure; its
         // bindings are undone either way.
+        // A rule call that found a solution leaves its choice points: cut them.
         Value* mark = entryAlloca(i32_, "not.mark");
+        Value* solverMark = callsRule(*q.lhs) ? entryAlloca(i32_, "not.solver_mark") : nullptr;
         BasicBlock* entry = block("not");
         BasicBlock* found = block("not.found");
         Goal inner = emitQuery(*q.lhs, s, found, success);
         b_.SetInsertPoint(entry);
         b_.CreateStore(b_.CreateLoad(i32_, trailCount(s)), mark);
+        if (solverMark) b_.CreateStore(b_.CreateCall(rtSolverMark_, {s.program}), solverMark);
         b_.CreateBr(inner.entry);
         b_.SetInsertPoint(found);
         b_.CreateCall(rtUndo_, {s.vars, s.trail, b_.CreateLoad(i32_, mark)});
+        if (solverMark) b_.CreateCall(rtSolverCut_, {s.program, b_.CreateLoad(i32_, solverMark)});
         b_.CreateBr(failure);
         return {entry, failure};
       }
@@ -258,8 +270,33 @@ class Emitter {
         return {entry, retry};
       }
       case Query::Kind::Belief: return emitBeliefQuery(q, s, success, failure);
+      case Query::Kind::Rule: {
+        // The solver keeps the call's choice points for the retry.
+        Value* mark = entryAlloca(i32_, "rule.mark");
+        BasicBlock* entry = block("rule");
+        BasicBlock* retry = block("rule.retry");
+        b_.SetInsertPoint(entry);
+        b_.CreateStore(b_.CreateLoad(i32_, trailCount(s)), mark);
+        Value* ok = b_.CreateCall(rtRuleFirst_, {s.program, patternPtr(q.pattern), s.vars, s.trail});
+        b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), success, failure);
+        b_.SetInsertPoint(retry);
+        b_.CreateCall(rtUndo_, {s.vars, s.trail, b_.CreateLoad(i32_, mark)});
+        ok = b_.CreateCall(rtRuleNext_, {s.program, s.vars, s.trail});
+        b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), success, failure);
+        return {entry, retry};
+      }
     }
     return {failure, failure};
+  }
+
+  static bool callsRule(const Query& q) {
+    return q.kind == Query::Kind::Rule || (q.lhs && callsRule(*q.lhs)) || (q.rhs && callsRule(*q.rhs));
+  }
+
+  // A query that calls rules starts with an empty solver: a query before it
+  // may have left choice points.
+  void resetSolver(Value* program) {
+    if (solver_) b_.CreateCall(rtSolverReset_, {program});
   }
 
   Goal emitBeliefQuery(const Query& q, const Scope& s, BasicBlock* success, BasicBlock* failure) {
@@ -329,6 +366,7 @@ class Emitter {
     b_.SetInsertPoint(entry);
     Value* vars = varsOf(frame);
     Scope s{program, vars, makeTrail()};
+    resetSolver(program);
     SwitchInst* sw = b_.CreateSwitch(fn_->getArg(1), noRelevant);
     for (std::size_t t = 0; t < m_.triggers.size(); ++t) {
       const TriggerModel& trigger = m_.triggers[t];
@@ -450,12 +488,14 @@ class Emitter {
       }
       case StepKind::Test:
       case StepKind::Branch: {
+        if (step.loop) return emitFor(step, *step.loop, s, pcPtr);
         BasicBlock* yes = block("yes");
         BasicBlock* no = block("no");
         BasicBlock* here = b_.GetInsertBlock();
         Goal goal = emitQuery(*step.query, s, yes, no);
         b_.SetInsertPoint(here);
         b_.CreateStore(u32(0), trailCount(s));
+        if (callsRule(*step.query)) resetSolver(p);
         for (std::uint32_t slot : step.resetVars) {
           b_.CreateStore(ConstantInt::get(i8_, kFree), b_.CreateConstInBoundsGEP1_32(i8_, s.vars, 8 * slot));
         }
@@ -469,6 +509,76 @@ class Emitter {
       }
       case StepKind::Jump: return;
     }
+  }
+
+  void unbind(const Scope& s, const std::vector<std::uint32_t>& slots) {
+    for (std::uint32_t slot : slots) {
+      b_.CreateStore(ConstantInt::get(i8_, kFree), b_.CreateConstInBoundsGEP1_32(i8_, s.vars, 8 * slot));
+    }
+  }
+
+  Value* cellAt(const Scope& s, Value* index) { return b_.CreateInBoundsGEP(cell_, s.vars, index); }
+
+  // A `for` head. Before the loop starts it finds every solution of the
+  // query and keeps them (Jason's semantics: later belief changes do not
+  // change the iterations); each time, it binds the next one and enters the
+  // body, or, with none left, leaves the loop and forgets them.
+  void emitFor(const StepModel& step, const LoopModel& loop, const Scope& s, Value* pcPtr) {
+    Value* p = s.program;
+    Value* state = b_.CreateConstInBoundsGEP1_32(cell_, s.vars, loop.offset, "for.state");
+    Value* nextPtr = state;  // the next solution + 1; 0: not started
+    Value* countPtr = b_.CreateConstInBoundsGEP1_32(i32_, state, 1, "for.count");
+    BasicBlock* collect = block("for.collect");
+    BasicBlock* found = block("for.found");
+    BasicBlock* collected = block("for.collected");
+    BasicBlock* iterate = block("for.iterate");
+    b_.CreateCondBr(b_.CreateICmpNE(b_.CreateLoad(i32_, nextPtr), u32(0)), iterate, collect);
+
+    Goal goal = emitQuery(*step.query, s, found, collected);
+    b_.SetInsertPoint(collect);
+    b_.CreateStore(u32(0), trailCount(s));
+    b_.CreateStore(u32(0), countPtr);
+    if (callsRule(*step.query)) resetSolver(p);
+    unbind(s, step.resetVars);
+    b_.CreateBr(goal.entry);
+
+    b_.SetInsertPoint(found);
+    Value* count = b_.CreateLoad(i32_, countPtr);
+    BasicBlock* room = block("for.room");
+    BasicBlock* full = block("for.full");
+    b_.CreateCondBr(b_.CreateICmpULT(count, u32(loop.capacity)), room, full);
+    b_.SetInsertPoint(full);
+    b_.CreateCall(rtFault_, {p, u32(kFaultTermTooLarge)});
+    b_.CreateRet(u32(kStop));
+    b_.SetInsertPoint(room);
+    auto width = static_cast<std::uint32_t>(loop.stored.size());
+    Value* base = b_.CreateAdd(u32(loop.offset + 1), b_.CreateMul(count, u32(width)));
+    for (std::uint32_t k = 0; k < width; ++k) {
+      b_.CreateMemCpy(cellAt(s, b_.CreateAdd(base, u32(k))), MaybeAlign(4), cellAt(s, u32(loop.stored[k])), MaybeAlign(4), 8);
+    }
+    b_.CreateStore(b_.CreateAdd(count, u32(1)), countPtr);
+    b_.CreateBr(goal.retry);
+
+    b_.SetInsertPoint(collected);
+    b_.CreateStore(u32(1), nextPtr);
+    b_.CreateBr(iterate);
+
+    b_.SetInsertPoint(iterate);
+    Value* index = b_.CreateSub(b_.CreateLoad(i32_, nextPtr), u32(1));
+    unbind(s, step.resetVars);
+    BasicBlock* more = block("for.more");
+    BasicBlock* done = block("for.done");
+    b_.CreateCondBr(b_.CreateICmpULT(index, b_.CreateLoad(i32_, countPtr)), more, done);
+    b_.SetInsertPoint(more);
+    base = b_.CreateAdd(u32(loop.offset + 1), b_.CreateMul(index, u32(width)));
+    for (std::uint32_t k = 0; k < width; ++k) {
+      b_.CreateMemCpy(cellAt(s, u32(loop.stored[k])), MaybeAlign(4), cellAt(s, b_.CreateAdd(base, u32(k))), MaybeAlign(4), 8);
+    }
+    b_.CreateStore(b_.CreateAdd(index, u32(2)), nextPtr);
+    retOutcome(pcPtr, step.onTrue, kContinue);
+    b_.SetInsertPoint(done);
+    b_.CreateStore(u32(0), nextPtr);
+    retOutcome(pcPtr, step.onFalse, kContinue);
   }
 
   void emitAction(const StepModel& step, const Scope& s, Value* pcPtr) {
@@ -543,6 +653,8 @@ class Emitter {
     auto* triggerTy = StructType::create(c_, {i16_, i16_, i16_, i16_}, "aslc_trigger");
     auto* planTy = StructType::create(c_, {i16_, i16_, ptr_, i32_}, "aslc_plan");
     auto* initialTy = StructType::create(c_, {i32_, i32_, ptr_}, "aslc_initial");
+    auto* ruleTy = StructType::create(c_, {i16_, i16_, i16_, i16_}, "aslc_rule");
+    auto* clauseTy = StructType::create(c_, {ptr_, ptr_, i32_}, "aslc_clause");
 
     std::vector<Constant*> predicates;
     for (std::size_t k = 0; k < m_.predicates.size(); ++k) {
@@ -566,6 +678,13 @@ class Emitter {
       for (const InitialModel& i : list) out.push_back(ConstantStruct::get(initialTy, {u32(i.id), u32(i.args.count), patternPtr(i.args)}));
       return out;
     };
+    std::vector<Constant*> rules, clauses;
+    for (const RuleModel& r : m_.rules) {
+      rules.push_back(ConstantStruct::get(ruleTy, {u16(r.signature.arity), u16(r.first), u16(r.count), u16(0)}));
+    }
+    for (const ClauseModel& c : m_.clauses) {
+      clauses.push_back(ConstantStruct::get(clauseTy, {patternPtr(c.head), patternPtr(c.body), u32(c.variables)}));
+    }
     auto array = [&](const char* name, StructType* type, std::vector<Constant*> items) -> Constant* {
       if (items.empty()) return ConstantPointerNull::get(ptr_);
       return constant(name, ConstantArray::get(ArrayType::get(type, items.size()), items));
@@ -580,6 +699,8 @@ class Emitter {
         array("plans", planTy, plans), array("initial_beliefs", initialTy, initials(m_.initialBeliefs)),
         array("initial_goals", initialTy, initials(m_.initialGoals)),
         stringArray("atoms", m_.atoms), stringArray("strings", m_.strings),
+        pool_, array("rules", ruleTy, rules), array("clauses", clauseTy, clauses), orNull(solver_),
+        u32(m_.solver.cells), u32(m_.solver.nodes), u32(m_.solver.choices),
     };
     std::vector<Type*> types;
     for (Constant* f : fields) types.push_back(f->getType());
@@ -616,11 +737,11 @@ class Emitter {
   ArrayType* poolType_ = nullptr;
   GlobalVariable* pool_ = nullptr;
   GlobalVariable* program_ = nullptr;
-  GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr;
+  GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr;
   std::vector<GlobalVariable*> beliefStores_;
   Function *rtInit_, *rtStep_, *rtStats_, *rtUnifyArgs_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,
       *rtPrint_, *rtBeliefMatch_, *rtAdd_, *rtRemove_, *rtReplace_, *rtPercept_, *rtPostGoal_,
-      *rtPostGoal0_, *rtPerceptFlip_;
+      *rtPostGoal0_, *rtPerceptFlip_, *rtFault_, *rtSolverReset_, *rtSolverMark_, *rtSolverCut_, *rtRuleFirst_, *rtRuleNext_;
 };
 
 }  // namespace

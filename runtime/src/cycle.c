@@ -219,7 +219,9 @@ static void intention_step(const aslc_program *p) {
   s->run_head = (uint16_t)((s->run_head + 1u) % p->intention_capacity);
   s->run_count--;
   aslc_intention *i = intention_at(p, index);
-  switch (aslc_agent_run(p, index, frame_at(p, i, i->depth - 1u))) {
+  uint32_t outcome = aslc_agent_run(p, index, frame_at(p, i, i->depth - 1u));
+  if (stopped(p)) return; /* a fault while the formula ran: nothing more happens */
+  switch (outcome) {
     case ASLC_CONTINUE: continue_with(p, index); return;
     case ASLC_SUSPEND: return; /* it waits in the event it posted */
     case ASLC_FAIL: fail(p, index); return;

@@ -23,6 +23,9 @@ aslc_event *aslc_rt_reserve_event(const aslc_program *p, uint32_t trigger, uint3
 int32_t aslc_rt_build_args(const aslc_program *p, const aslc_cell *args, uint32_t count, const aslc_cell *vars,
                            aslc_cell *out, uint32_t room);
 
+/* One relation or `=` (no connectives), evaluated now (terms.c). */
+bool aslc_rt_relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars, aslc_trail *trail);
+
 /* Adds the initial beliefs and posts their events (beliefs.c). */
 void aslc_rt_add_initial_beliefs(const aslc_program *p);
 

@@ -29,13 +29,17 @@ enum aslc_tag {
   /* In patterns (constant terms of the program) only: */
   ASLC_VAR = 8,  /* value: variable slot of the frame */
   ASLC_ANON = 9, /* `_` */
-  ASLC_OP = 10   /* value: aslc_op; `arity` operands follow */
+  ASLC_OP = 10,  /* value: aslc_op; `arity` operands follow */
+  /* In rule bodies and rule calls (queries the runtime's solver runs): */
+  ASLC_BELIEF = 11, /* value: predicate; `arity` argument patterns follow */
+  ASLC_CALL = 12    /* value: rule; `arity` argument patterns follow */
 };
 
 enum aslc_op {
   ASLC_OP_ADD, ASLC_OP_SUB, ASLC_OP_MUL, ASLC_OP_DIV, ASLC_OP_IDIV, ASLC_OP_MOD, ASLC_OP_POW, ASLC_OP_NEG,
   ASLC_OP_LT, ASLC_OP_LE, ASLC_OP_GT, ASLC_OP_GE, ASLC_OP_EQ, ASLC_OP_NE, ASLC_OP_UNIFY,
-  ASLC_OP_AND, ASLC_OP_OR, ASLC_OP_NOT
+  ASLC_OP_AND, ASLC_OP_OR, ASLC_OP_NOT,
+  ASLC_OP_TRUE, ASLC_OP_FALSE /* no operands */
 };
 
 /* A term is `size` consecutive cells in prefix order. */
@@ -125,6 +129,25 @@ typedef struct aslc_initial {
   const aslc_cell *args;
 } aslc_initial;
 
+/* A rule's clauses, in source order: clauses[first .. first + count). */
+typedef struct aslc_rule {
+  uint16_t arity, first, count, pad;
+} aslc_rule;
+
+typedef struct aslc_clause {
+  const aslc_cell *head; /* the head's argument patterns */
+  const aslc_cell *body; /* a query: ASLC_OP and/or/not/true/false, relations, ASLC_BELIEF, ASLC_CALL */
+  uint32_t vars;         /* the clause's variables */
+} aslc_clause;
+
+/* The solver's storage (one .bss object, docs/bounds.md): these stack
+ * tops, then `solver_cells` cells (the clauses' variables), `solver_nodes`
+ * goals still to prove, `solver_choices` choice points and a trail of
+ * `solver_cells` 16-bit cell indices. */
+typedef struct aslc_solver {
+  uint16_t cells, nodes, choices, trail;
+} aslc_solver;
+
 typedef struct aslc_program aslc_program;
 
 /* The compiled parts of the cycle, defined by the generated code of the
@@ -159,6 +182,12 @@ struct aslc_program {
   const aslc_initial *initial_goals;
   const char *const *atoms;
   const char *const *strings;
+  /* Rules (solver.c); a program without rules has none of these. */
+  const aslc_cell *pool; /* the constant pool the solver's goals index */
+  const aslc_rule *rules;
+  const aslc_clause *clauses;
+  aslc_solver *solver;
+  uint32_t solver_cells, solver_nodes, solver_choices;
 };
 
 /* ------------------------------------------------------------- primitives */
@@ -211,5 +240,17 @@ void aslc_rt_percept_flip(const aslc_program *p, uint32_t predicate, uint32_t pr
 uint32_t aslc_rt_post_goal0(const aslc_program *p, uint32_t trigger, uint32_t owner, uint32_t tail);
 uint32_t aslc_rt_post_goal(const aslc_program *p, uint32_t trigger, const aslc_cell *args, uint32_t count,
                            const aslc_cell *vars, uint32_t owner, uint32_t tail);
+
+/* Rules. A compiled query solves a rule call with first/next (next after
+ * undoing what the previous solution bound); the solver keeps the call's
+ * choice points between the two, above those of calls made before it. A
+ * query starts with reset; a `not` that proved its operand cuts the choice
+ * points made since its mark. */
+void aslc_rt_solver_reset(const aslc_program *p);
+uint32_t aslc_rt_solver_mark(const aslc_program *p);
+void aslc_rt_solver_cut(const aslc_program *p, uint32_t mark);
+/* `call` is an ASLC_CALL pattern over `vars`; binds them to a solution. */
+uint32_t aslc_rt_rule_first(const aslc_program *p, const aslc_cell *call, aslc_cell *vars, aslc_trail *trail);
+uint32_t aslc_rt_rule_next(const aslc_program *p, aslc_cell *vars, aslc_trail *trail);
 
 #endif

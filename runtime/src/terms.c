@@ -301,8 +301,7 @@ static bool ground(const aslc_cell *t) {
   return true;
 }
 
-/* One relation or `=`, no connectives. */
-static bool relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars, aslc_trail *trail) {
+bool aslc_rt_relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars, aslc_trail *trail) {
   const aslc_cell *lhs = e + 1, *rhs = e + 1 + e[1].size;
   switch (e->value) {
     case ASLC_OP_UNIFY:
@@ -376,7 +375,7 @@ static bool solve(const aslc_program *p, const goals *todo, aslc_cell *vars, asl
       return !holds && solve(p, todo->next, vars, trail);
     }
     default:
-      if (relation(p, e, vars, trail) && solve(p, todo->next, vars, trail)) return true;
+      if (aslc_rt_relation(p, e, vars, trail) && solve(p, todo->next, vars, trail)) return true;
       aslc_rt_undo(vars, trail, mark);
       return false;
   }

@@ -9,7 +9,7 @@
 #    `aslc analyze --format json --target T`, exactly;
 #  - every symbol in those sections is one of the agent's storage objects:
 #    PREFIX_state, PREFIX_events, PREFIX_run_queue, PREFIX_intentions,
-#    PREFIX_beliefs_N; and there are no common symbols (state outside any
+#    PREFIX_beliefs_N, PREFIX_solver (rules); and there are no common symbols (state outside any
 #    section). LLVM's global optimizer may split an internal storage object
 #    into pieces named PREFIX_events.1, PREFIX_events.2, ... (scalar
 #    replacement of a global): such pieces are accepted as parts of their
@@ -72,7 +72,7 @@ check_one() {
       echo "FAIL $label: writable sections ${counted:-none} sum to $sum bytes, ram_bytes is $ram"
       ok=0
     fi
-    local type bind ndx sym storage="^${prefix}_(state|events|run_queue|intentions|beliefs_[0-9]+)(\\.[0-9]+)?\$" objects=0 pieces=""
+    local type bind ndx sym storage="^${prefix}_(state|events|run_queue|intentions|solver|beliefs_[0-9]+)(\\.[0-9]+)?\$" objects=0 pieces=""
     while read -r type bind ndx sym; do
       if [[ $ndx == COM ]]; then
         echo "FAIL $label: common symbol '$sym' (storage outside the object's sections)"

@@ -186,6 +186,7 @@ class Runtime : public ::testing::Test {
   // Capacities (the bounds the analysis would have found).
   uint32_t eventCapacity = 4, eventCells = 2;
   uint32_t intentionCapacity = 2, stackCapacity = 4, frameCells = 4;
+  uint32_t solverCells = 0, solverNodes = 0, solverChoices = 0;  // the rule solver's stacks
 
   std::vector<aslc_trigger> triggers;
   std::vector<aslc_predicate> predicates;
@@ -307,6 +308,13 @@ class Runtime : public ::testing::Test {
     prog.initial_goals = initialGoals.data();
     prog.atoms = kAtoms;
     prog.strings = kStrings;
+    // The solver: its tops, cells, nodes (16 bytes), choices (20), trail (2 per cell).
+    uint64_t solverBytes = 8 + 8 * uint64_t{solverCells} + 16 * uint64_t{solverNodes} + 20 * uint64_t{solverChoices} +
+                           (2 * uint64_t{solverCells} + 3) / 4 * 4;
+    prog.solver = solverCells ? static_cast<aslc_solver*>(region(solverBytes, "the solver")) : nullptr;
+    prog.solver_cells = solverCells;
+    prog.solver_nodes = solverNodes;
+    prog.solver_choices = solverChoices;
     state = prog.state;
   }
 
@@ -1281,6 +1289,23 @@ TEST_F(RuntimeCycle, InitialGoalsBecomeExternalEventsInSourceOrder) {
   EXPECT_EQ(g_agent.trace, (Trace{"a", "b"}));
 }
 
+// A formula that faults and fails (a rule proof out of solver storage):
+// the agent stops there; no failure handling follows, so no dropped hook.
+TEST_F(RuntimeCycle, FaultWhileAFormulaRunsEndsTheCycle) {
+  uint16_t g = goal(kG);
+  plan(g, {[](const aslc_program* p, uint32_t, aslc_frame*) {
+             aslc_rt_fault(p, ASLC_FAULT_STACK_FULL);
+             return uint32_t{ASLC_FAIL};
+           },
+           say("after")});
+  initialGoal(g);
+  start();
+  EXPECT_EQ(aslc_rt_step(&prog), ASLC_FAULT);
+  EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_STACK_FULL});
+  EXPECT_TRUE(g_hooks.dropped.empty());
+  EXPECT_TRUE(g_agent.trace.empty());
+}
+
 TEST_F(RuntimeCycle, InitialGoalArgumentsAreCopiedToTheEvent) {
   eventCells = 2;
   uint16_t g = goal(kG);
@@ -1774,6 +1799,178 @@ TEST_F(RuntimeCycle, EventRingWrapsAround) {
   EXPECT_EQ(runToEnd(), 6u);
   EXPECT_EQ(seen, (std::vector<int32_t>{0, 1, 2, 3, 4, 5}));
   EXPECT_TRUE(g_hooks.faults.empty());
+}
+
+// ==================================================================== rules
+
+// Goals of rule bodies and calls (solver.c).
+Cells Belief(uint32_t predicate, std::initializer_list<Cells> args) { return compound(ASLC_BELIEF, predicate, args); }
+Cells Call(uint32_t rule, std::initializer_list<Cells> args) { return compound(ASLC_CALL, rule, args); }
+Cells True() { return {cell(ASLC_OP, 0, 1, ASLC_OP_TRUE)}; }
+
+class RuntimeRules : public Runtime {
+ protected:
+  uint32_t edge = 0;  // edge/2, initial beliefs in source order
+  Cells pool;         // every pattern the solver's goals point into
+  std::vector<aslc_rule> rules;
+  std::vector<aslc_clause> clauses;
+  std::vector<std::pair<uint32_t, uint32_t>> clauseAt;  // head and body offsets in the pool
+
+  void SetUp() override {
+    Runtime::SetUp();
+    solverCells = 32;
+    solverNodes = 16;
+    solverChoices = 16;
+    edge = predicate(kP, 2, 2, 8, kNoTrigger, kNoTrigger);
+  }
+
+  uint32_t put(const Cells& c) {
+    auto at = static_cast<uint32_t>(pool.size());
+    pool.insert(pool.end(), c.begin(), c.end());
+    return at;
+  }
+  // A rule; the clause() calls after it add its clauses in order.
+  uint32_t rule(uint16_t arity) {
+    rules.push_back(aslc_rule{arity, static_cast<uint16_t>(clauseAt.size()), 0, 0});
+    return static_cast<uint32_t>(rules.size() - 1);
+  }
+  void clause(const Cells& headArgs, const Cells& body, uint32_t variables) {
+    clauseAt.emplace_back(put(headArgs), put(body));
+    clauses.push_back(aslc_clause{nullptr, nullptr, variables});
+    rules.back().count++;
+  }
+  void edges(std::initializer_list<std::pair<uint32_t, uint32_t>> list) {
+    for (auto [from, to] : list) initialBelief(edge, Seq({Atom(from), Atom(to)}), 2);
+  }
+  // Once every pattern is in the pool (it does not move after this).
+  void begin() {
+    for (std::size_t k = 0; k < clauses.size(); ++k) {
+      clauses[k].head = &pool[clauseAt[k].first];
+      clauses[k].body = &pool[clauseAt[k].second];
+    }
+    start();
+    prog.pool = pool.data();
+    prog.rules = rules.data();
+    prog.clauses = clauses.data();
+  }
+
+  // Every solution of the call at `at`, as the atoms bound to `slots` ("_" unbound).
+  std::vector<std::string> solutions(uint32_t at, std::initializer_list<uint32_t> slots) {
+    std::vector<std::string> out;
+    aslc_rt_solver_reset(&prog);
+    trail.count = 0;
+    for (uint32_t ok = aslc_rt_rule_first(&prog, &pool[at], vars, &trail); ok;
+         ok = aslc_rt_rule_next(&prog, vars, &trail)) {
+      std::string solution;
+      for (uint32_t slot : slots) solution += vars[slot].tag == ASLC_ATOM ? kAtoms[vars[slot].value] : "_";
+      out.push_back(solution);
+      aslc_rt_undo(vars, &trail, 0);  // as compiled code does before asking for the next one
+    }
+    return out;
+  }
+};
+
+// path(X, Y) :- edge(X, Y).
+// path(X, Y) :- edge(X, Z) & path(Z, Y).
+// with edges a-b, b-c, c-f, a-g: the solutions of path(a, N) in Prolog
+// order are clause 1 (b, g), then clause 2 through b (c, then through c: f)
+// and through g (none): b g c f.
+TEST_F(RuntimeRules, RecursiveRuleGivesSolutionsInPrologOrder) {
+  edges({{kA, kB}, {kB, kC}, {kC, kF}, {kA, kG}});
+  uint32_t path = rule(2);
+  clause(Seq({Var(0), Var(1)}), Belief(edge, {Var(0), Var(1)}), 2);
+  clause(Seq({Var(0), Var(1)}), Op(ASLC_OP_AND, Belief(edge, {Var(0), Var(2)}), Call(path, {Var(2), Var(1)})), 3);
+  uint32_t query = put(Call(path, {Atom(kA), Var(0)}));
+  uint32_t reach = put(Call(path, {Atom(kB), Atom(kF)}));
+  uint32_t back = put(Call(path, {Atom(kF), Atom(kA)}));
+  begin();
+  EXPECT_EQ(solutions(query, {0}), (std::vector<std::string>{"b", "g", "c", "f"}));
+  EXPECT_EQ(solutions(reach, {}).size(), 1u);  // b -> c -> f, one proof
+  EXPECT_TRUE(solutions(back, {}).empty());
+  EXPECT_TRUE(g_hooks.faults.empty());
+}
+
+// grandparent(X, Z) :- edge(X, Y) & edge(Y, Z), called with both ends
+// open: every pair two edges apart, the first edge in belief order.
+TEST_F(RuntimeRules, ConjunctionBacktracksIntoTheEarlierGoal) {
+  edges({{kA, kB}, {kA, kC}, {kB, kF}, {kC, kG}});
+  uint32_t grand = rule(2);
+  clause(Seq({Var(0), Var(1)}), Op(ASLC_OP_AND, Belief(edge, {Var(0), Var(2)}), Belief(edge, {Var(2), Var(1)})), 3);
+  uint32_t query = put(Call(grand, {Var(0), Var(1)}));
+  begin();
+  EXPECT_EQ(solutions(query, {0, 1}), (std::vector<std::string>{"af", "ag"}));
+}
+
+// leaf(X) :- edge(_, X) & not edge(X, _): a `not` keeps no bindings and
+// fails when its operand holds. Edges a-b, b-c: c is the only leaf.
+TEST_F(RuntimeRules, NotInABodyIsNegationAsFailure) {
+  edges({{kA, kB}, {kB, kC}});
+  uint32_t leaf = rule(1);
+  clause(Var(0), Op(ASLC_OP_AND, Belief(edge, {Anon(), Var(0)}), Op(ASLC_OP_NOT, Belief(edge, {Var(0), Anon()}))), 1);
+  uint32_t query = put(Call(leaf, {Var(0)}));
+  begin();
+  EXPECT_EQ(solutions(query, {0}), (std::vector<std::string>{"c"}));
+}
+
+// two(X) :- X = a | X = b. and a fact-like clause: a disjunction gives both
+// sides in order; clauses come in source order.
+TEST_F(RuntimeRules, DisjunctionAndClausesInSourceOrder) {
+  uint32_t two = rule(1);
+  clause(Var(0), Op(ASLC_OP_OR, Op(ASLC_OP_UNIFY, Var(0), Atom(kA)), Op(ASLC_OP_UNIFY, Var(0), Atom(kB))), 1);
+  clause(Atom(kC), True(), 0);
+  uint32_t query = put(Call(two, {Var(0)}));
+  begin();
+  EXPECT_EQ(solutions(query, {0}), (std::vector<std::string>{"a", "b", "c"}));
+}
+
+// A second call's choice points sit above the first's; a cut to a mark
+// taken between them leaves the first call resumable.
+TEST_F(RuntimeRules, CutKeepsTheChoicePointsBelowItsMark) {
+  edges({{kA, kB}, {kA, kC}});
+  uint32_t next = rule(2);
+  clause(Seq({Var(0), Var(1)}), Belief(edge, {Var(0), Var(1)}), 2);
+  uint32_t first = put(Call(next, {Atom(kA), Var(0)}));
+  uint32_t second = put(Call(next, {Atom(kA), Var(1)}));
+  begin();
+  aslc_rt_solver_reset(&prog);
+  trail.count = 0;
+  ASSERT_TRUE(aslc_rt_rule_first(&prog, &pool[first], vars, &trail));
+  EXPECT_EQ(vars[0].value, kB);
+  uint32_t mark = aslc_rt_solver_mark(&prog);
+  ASSERT_TRUE(aslc_rt_rule_first(&prog, &pool[second], vars, &trail));
+  aslc_rt_solver_cut(&prog, mark);
+  EXPECT_EQ(aslc_rt_solver_mark(&prog), mark);
+  aslc_rt_undo(vars, &trail, 0);
+  ASSERT_TRUE(aslc_rt_rule_next(&prog, vars, &trail));  // the first call's next solution
+  EXPECT_EQ(vars[0].value, kC);
+  aslc_rt_undo(vars, &trail, 0);
+  EXPECT_FALSE(aslc_rt_rule_next(&prog, vars, &trail));
+  EXPECT_EQ(aslc_rt_solver_mark(&prog), 0u);
+}
+
+// loop(X) :- loop(X). never ends: the stacks fill, the agent stops with
+// STACK_FULL, and nothing past the solver's storage is written (the guards).
+TEST_F(RuntimeRules, RecursionDeeperThanTheStorageFaults) {
+  uint32_t loop = rule(1);
+  clause(Var(0), Call(loop, {Var(0)}), 1);
+  uint32_t query = put(Call(loop, {Atom(kA)}));
+  begin();
+  EXPECT_TRUE(solutions(query, {}).empty());
+  EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_STACK_FULL});
+}
+
+// same(X, X) :- true. asked with two unbound variables would make them one
+// variable, which the profile cannot hold: a fault, not a wrong answer.
+TEST_F(RuntimeRules, AnswerThatAliasesTwoVariablesFaultsUnsupported) {
+  uint32_t same = rule(2);
+  clause(Seq({Var(0), Var(0)}), True(), 1);
+  uint32_t bound = put(Call(same, {Atom(kA), Var(0)}));
+  uint32_t open = put(Call(same, {Var(0), Var(1)}));
+  begin();
+  EXPECT_EQ(solutions(bound, {0}), (std::vector<std::string>{"a"}));
+  EXPECT_TRUE(g_hooks.faults.empty());
+  EXPECT_TRUE(solutions(open, {0, 1}).empty());
+  EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_UNSUPPORTED});
 }
 
 }  // namespace

@@ -1,0 +1,109 @@
+#include "analysis/ForLoops.h"
+
+#include <map>
+#include <optional>
+#include <set>
+
+#include "analysis/Rules.h"
+#include "frontend/AstWalk.h"
+
+namespace aslc::analysis {
+
+using namespace ast;
+
+namespace {
+
+// The most solutions a query has: a belief literal one per belief held, a
+// conjunction the product, a disjunction the sum. Unknown (nullopt) through
+// recursive rules or beyond kMaxForSolutions.
+class Counter {
+ public:
+  Counter(const Program& program, const std::vector<BeliefBound>& beliefs)
+      : agent_(program.agent()), rules_(rulesOf(program.agent())) {
+    for (const BeliefBound& b : beliefs) held_[b.signature] = b.count;
+  }
+
+  std::optional<std::uint64_t> solutions(const Term& q) {
+    if (const auto* b = q.as<Binary>(); b && (b->op == BinaryOp::And || b->op == BinaryOp::Or)) {
+      auto l = solutions(*b->lhs), r = solutions(*b->rhs);
+      if (!l || !r) return std::nullopt;
+      return capped(b->op == BinaryOp::And ? *l * *r : *l + *r);
+    }
+    const auto* l = q.as<Literal>();
+    if (!l || l->functorKind == FunctorKind::True) return 1;  // a relation, `not`, `true`
+    if (l->functorKind == FunctorKind::False) return 0;
+    auto sig = signatureOf(*l);
+    if (!sig) return std::nullopt;
+    auto rule = rules_.find(*sig);
+    if (rule == rules_.end()) return l->args.empty() ? 1 : held_[*sig];
+    if (!active_.insert(*sig).second) return std::nullopt;  // recursion
+    std::uint64_t sum = 0;
+    for (std::size_t k : rule->second) {
+      const Rule& r = agent_.rules[k];
+      auto n = r.body ? solutions(*r.body) : std::optional<std::uint64_t>{1};
+      if (!n) {
+        active_.erase(*sig);
+        return std::nullopt;
+      }
+      sum += *n;
+    }
+    active_.erase(*sig);
+    return capped(sum);
+  }
+
+ private:
+  static std::optional<std::uint64_t> capped(std::uint64_t n) {
+    return n > kMaxForSolutions ? std::nullopt : std::optional<std::uint64_t>{n};
+  }
+  const Agent& agent_;
+  std::map<Signature, std::vector<std::size_t>> rules_;
+  std::map<Signature, unsigned> held_;
+  std::set<Signature> active_;
+};
+
+template <typename Fn>
+void forEachFor(const Body& body, Fn&& fn) {
+  for (const Formula& f : body.formulas) {
+    if (f.kind == FormulaKind::For) fn(f);
+    for (const ConditionalBody& branch : f.branches) forEachFor(branch.body, fn);
+    if (f.elseBody) forEachFor(*f.elseBody, fn);
+  }
+}
+
+}  // namespace
+
+std::vector<ForLoop> forLoops(const Plan& plan, std::size_t variables, const Program& program,
+                              const std::vector<BeliefBound>& beliefs) {
+  std::vector<ForLoop> loops;
+  if (!plan.body) return loops;
+  std::map<std::string, std::uint32_t> firstUse;
+  auto add = [&](const std::string& name, SourceRange range) { firstUse.emplace(name, range.begin); };
+  forEachVariable(*plan.trigger.literal, add);
+  if (plan.context) forEachVariable(*plan.context, add);
+  forEachVariable(*plan.body, add);
+  Counter counter(program, beliefs);
+  auto offset = static_cast<unsigned>(variables);
+  forEachFor(*plan.body, [&](const Formula& f) {
+    const Term* query = f.branches.empty() ? nullptr : f.branches.front().condition.get();
+    if (!query) return;
+    ForLoop loop;
+    loop.formula = &f;
+    loop.offset = offset;
+    auto n = counter.solutions(*query);
+    loop.capacity = n ? static_cast<unsigned>(*n) : kForSolutions;
+    std::set<std::string> locals, stored;
+    forEachVariable(f, [&](const std::string& name, SourceRange) {
+      if (!(firstUse.at(name) < f.range.begin)) locals.insert(name);
+    });
+    forEachVariable(*query, [&](const std::string& name, SourceRange) {
+      if (locals.contains(name)) stored.insert(name);
+    });
+    loop.locals.assign(locals.begin(), locals.end());
+    loop.stored.assign(stored.begin(), stored.end());
+    offset += loop.cells();
+    loops.push_back(std::move(loop));
+  });
+  return loops;
+}
+
+}  // namespace aslc::analysis

@@ -1,0 +1,33 @@
+// `for (query) { body }` as code generation runs it: the solutions of the
+// query are found when the loop starts (Jason's semantics) and kept in the
+// plan's frame, after its variables, one loop after another. The analysis
+// sizes frames with the same layout.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/Bounds.h"
+
+namespace aslc::analysis {
+
+// A loop keeps at most this many solutions when the belief bounds do not
+// bound its query (rules that recurse, or more than kMaxForSolutions);
+// more stop the agent with a fault.
+inline constexpr unsigned kForSolutions = 16;
+inline constexpr unsigned kMaxForSolutions = 64;
+
+struct ForLoop {
+  const ast::Formula* formula = nullptr;
+  unsigned offset = 0;                 // its first cell in the frame: the loop's state
+  unsigned capacity = 0;               // solutions kept
+  std::vector<std::string> stored;     // what a solution binds: variables first used in the loop, named in its query
+  std::vector<std::string> locals;     // every variable first used in the loop: unbound before each iteration
+  unsigned cells() const { return 1 + capacity * static_cast<unsigned>(stored.size()); }
+};
+
+// The plan's loops in source order; the first starts after its `variables`.
+std::vector<ForLoop> forLoops(const ast::Plan& plan, std::size_t variables, const Program& program,
+                              const std::vector<BeliefBound>& beliefs);
+
+}  // namespace aslc::analysis

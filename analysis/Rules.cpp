@@ -1,0 +1,126 @@
+#include "analysis/Rules.h"
+
+#include <algorithm>
+#include <set>
+
+#include "frontend/AstWalk.h"
+
+namespace aslc::analysis {
+
+using namespace ast;
+
+std::map<Signature, std::vector<std::size_t>> rulesOf(const Agent& agent) {
+  std::map<Signature, std::vector<std::size_t>> rules;
+  for (std::size_t k = 0; k < agent.rules.size(); ++k) {
+    if (auto sig = signatureOf(*agent.rules[k].head)) rules[*sig].push_back(k);
+  }
+  return rules;
+}
+
+namespace {
+
+SolverSize& operator+=(SolverSize& a, const SolverSize& b) {
+  a.cells += b.cells;
+  a.nodes += b.nodes;
+  a.choices += b.choices;
+  return a;
+}
+
+SolverSize max(const SolverSize& a, const SolverSize& b) {
+  return {std::max(a.cells, b.cells), std::max(a.nodes, b.nodes), std::max(a.choices, b.choices)};
+}
+
+// What solver.c pushes for each goal; all of a body's goals may be live at
+// once (an over-approximation for the two sides of a `|`).
+class Sizer {
+ public:
+  explicit Sizer(const Agent& agent) : agent_(agent), rules_(rulesOf(agent)) {}
+
+  // A query of compiled code: each rule call in it starts at the top.
+  SolverSize query(const Term& q) {
+    SolverSize size;
+    walk(q, kRuleDepth, true, size);
+    return size;
+  }
+
+ private:
+  const Signature* rule(const Term& t) {
+    const auto* l = t.as<Literal>();
+    auto sig = l ? signatureOf(*l) : std::nullopt;
+    if (!sig) return nullptr;
+    auto it = rules_.find(*sig);
+    return it == rules_.end() ? nullptr : &it->first;
+  }
+
+  // `depth`: how many rule activations may still nest.
+  void walk(const Term& t, unsigned depth, bool top, SolverSize& size) {
+    if (const auto* b = t.as<Binary>(); b && (b->op == BinaryOp::And || b->op == BinaryOp::Or)) {
+      if (!top) (b->op == BinaryOp::And ? size.nodes : size.choices) += 1;
+      walk(*b->lhs, depth, top, size);
+      walk(*b->rhs, depth, top, size);
+    } else if (const auto* u = t.as<Unary>(); u && u->op == UnaryOp::Not) {
+      if (!top) size.nodes += 1, size.choices += 1;
+      walk(*u->operand, depth, top, size);
+    } else if (const Signature* callee = rule(t)) {
+      size.nodes += 1;                  // its exit
+      size.choices += top ? 2 : 1;      // its next clause; where a top call starts
+      size += need(*callee, depth);
+    } else if (const auto* l = t.as<Literal>(); l && !top && !l->args.empty() &&
+                                                 l->functorKind != FunctorKind::True && l->functorKind != FunctorKind::False) {
+      size.choices += 1;  // the next belief
+    }
+  }
+
+  // The most one activation of `sig` and the calls it makes can hold.
+  SolverSize need(const Signature& sig, unsigned depth) {
+    if (depth == 0) return {};
+    auto key = std::make_pair(sig, depth);
+    if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+    SolverSize most;
+    for (std::size_t k : rules_.at(sig)) {
+      const Rule& r = agent_.rules[k];
+      std::set<std::string> vars;
+      auto add = [&](const std::string& name, SourceRange) { vars.insert(name); };
+      forEachVariable(*r.head, add);
+      if (r.body) forEachVariable(*r.body, add);
+      SolverSize clause{static_cast<unsigned>(vars.size()), 0, 0};
+      if (r.body) walk(*r.body, depth - 1, false, clause);
+      most = max(most, clause);
+    }
+    memo_[key] = most;
+    return most;
+  }
+
+  const Agent& agent_;
+  std::map<Signature, std::vector<std::size_t>> rules_;
+  std::map<std::pair<Signature, unsigned>, SolverSize> memo_;
+};
+
+template <typename Fn>
+void forEachQuery(const Body& body, Fn&& fn) {
+  for (const Formula& f : body.formulas) {
+    if (f.kind == FormulaKind::Test && f.term) fn(*f.term);
+    for (const ConditionalBody& branch : f.branches) {
+      if (branch.condition) fn(*branch.condition);
+      forEachQuery(branch.body, fn);
+    }
+    if (f.elseBody) forEachQuery(*f.elseBody, fn);
+  }
+}
+
+}  // namespace
+
+SolverSize solverSize(const Program& program) {
+  const Agent& agent = program.agent();
+  if (agent.rules.empty()) return {};
+  Sizer sizer(agent);
+  SolverSize most;
+  auto query = [&](const Term& q) { most = max(most, sizer.query(q)); };
+  for (const Plan& plan : agent.plans) {
+    if (plan.context) query(*plan.context);
+    if (plan.body) forEachQuery(*plan.body, query);
+  }
+  return most;
+}
+
+}  // namespace aslc::analysis

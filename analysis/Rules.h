@@ -1,0 +1,32 @@
+// Rules as the runtime's solver runs them (runtime/src/solver.c): which
+// predicates are rules, and the solver storage a query over them can need.
+// The analysis reports that storage and code generation allocates it.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "analysis/Program.h"
+
+namespace aslc::analysis {
+
+// Rules nest (recurse) at most this deep in a proof; a deeper proof may
+// not fit the solver's storage and then stops the agent with a fault.
+inline constexpr unsigned kRuleDepth = 8;
+
+// The clauses of each rule predicate, indices into Agent::rules in source order.
+std::map<Signature, std::vector<std::size_t>> rulesOf(const ast::Agent& agent);
+
+// The solver's stacks, in entries (storage:: in Bounds.h gives the bytes).
+struct SolverSize {
+  unsigned cells = 0;    // the variables of active clauses; also the trail's entries
+  unsigned nodes = 0;    // goals still to prove
+  unsigned choices = 0;  // choice points
+  bool empty() const { return cells == 0 && nodes == 0 && choices == 0; }
+};
+
+// Enough for every query of the plans (contexts, test goals, conditions)
+// whose rules nest at most kRuleDepth deep.
+SolverSize solverSize(const Program& program);
+
+}  // namespace aslc::analysis
