@@ -132,7 +132,7 @@ class Emitter {
     rtPercept_ = declare("aslc_rt_percept", v, {ptr_, i32_, i32_, ptr_});
     rtPostGoal_ = declare("aslc_rt_post_goal", i32_, {ptr_, i32_, ptr_, i32_, ptr_, i32_, i32_});
     rtPostGoal0_ = declare("aslc_rt_post_goal0", i32_, {ptr_, i32_, i32_, i32_});
-    rtPerceptFlip_ = declare("aslc_rt_percept_flip", v, {ptr_, i32_, i32_});
+    rtPerceptFlip_ = declare("aslc_rt_percept_flip", v, {ptr_, i32_, i32_, i32_});
     rtFault_ = declare("aslc_rt_fault", v, {ptr_, i32_});
     rtSolverReset_ = declare("aslc_rt_solver_reset", v, {ptr_});
     rtSolverMark_ = declare("aslc_rt_solver_mark", i32_, {ptr_});
@@ -602,6 +602,12 @@ class Emitter {
     retOutcome(pcPtr, step.next, kContinue);
   }
 
+  // Whether a plan has a trigger for a change of this belief.
+  bool reacts(const PredicateModel& pred) const {
+    auto has = [&](std::uint16_t t) { return t != kNone && m_.triggers[t].hasPlans; };
+    return has(pred.addTrigger) || has(pred.removeTrigger);
+  }
+
   // void perceive(program): polls each percept the agent reads.
   Function* emitPerceive() {
     fn_ = define("aslc_agent_perceive", Type::getVoidTy(c_), {ptr_}, true);
@@ -618,13 +624,14 @@ class Emitter {
       CallInst* present = b_.CreateCall(percept, outs);
       present->addRetAttr(Attribute::ZExt);
       if (outs.empty()) {
-        // A proposition: the common case costs a load and a compare.
+        // A proposition: the common case costs a load and a compare (its
+        // count is 0 or 1, so it compares with the percept's 0 or 1 as is).
         BasicBlock* changed = block("percept.changed");
         BasicBlock* next = block("percept.next");
-        Value* held = b_.CreateICmpNE(heldCount(static_cast<std::uint32_t>(k)), u32(0));
-        b_.CreateCondBr(b_.CreateICmpNE(held, present), changed, next);
+        Value* now = b_.CreateZExt(present, i32_);
+        b_.CreateCondBr(b_.CreateICmpNE(heldCount(static_cast<std::uint32_t>(k)), now), changed, next);
         b_.SetInsertPoint(changed);
-        b_.CreateCall(rtPerceptFlip_, {program, u32(k), b_.CreateZExt(present, i32_)});
+        b_.CreateCall(rtPerceptFlip_, {program, u32(k), now, u32(reacts(pred) ? 1 : 0)});
         b_.CreateBr(next);
         b_.SetInsertPoint(next);
         continue;

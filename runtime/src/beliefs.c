@@ -147,11 +147,18 @@ void aslc_rt_percept(const aslc_program *p, uint32_t predicate, uint32_t present
   if (present && insert_front(p, d, args)) post_change(p, d, d->add_trigger, args, ASLC_NONE);
 }
 
-void aslc_rt_percept_flip(const aslc_program *p, uint32_t predicate, uint32_t present) {
+/* Inlined into the percept poll (clang builds the agents' runtime), where
+ * `reacts` is a constant: a percept no plan reacts to costs a store and a
+ * count. */
+#ifdef __clang__
+__attribute__((always_inline))
+#endif
+void aslc_rt_percept_flip(const aslc_program *p, uint32_t predicate, uint32_t present, uint32_t reacts) {
   const aslc_predicate *d = &p->predicates[predicate];
   d->store[0] = present != 0;
   if (present) p->state->beliefs_held++;
   else p->state->beliefs_held--;
+  if (!reacts) return;
   uint32_t trigger = present ? d->add_trigger : d->remove_trigger;
   if (trigger != ASLC_NONE && p->triggers[trigger].has_plans) aslc_rt_reserve_event(p, trigger, ASLC_NONE, ASLC_NONE, false);
 }

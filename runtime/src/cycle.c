@@ -99,6 +99,13 @@ static void dropped(const aslc_program *p, aslc_intention *i) {
   release(p, i);
 }
 
+/* The intention goes to the end of the run queue. */
+static void enqueue(const aslc_program *p, uint32_t index) {
+  aslc_state *s = p->state;
+  p->run_queue[(s->run_head + s->run_count) % p->intention_capacity] = (uint16_t)index;
+  s->run_count++;
+}
+
 /* Pops finished plans (a return costs nothing); an intention whose stack
  * empties is done, otherwise it goes to the end of the queue. */
 static void continue_with(const aslc_program *p, uint32_t index) {
@@ -114,9 +121,7 @@ static void continue_with(const aslc_program *p, uint32_t index) {
     release(p, i);
     return;
   }
-  aslc_state *s = p->state;
-  p->run_queue[(s->run_head + s->run_count) % p->intention_capacity] = (uint16_t)index;
-  s->run_count++;
+  enqueue(p, index);
 }
 
 /* A formula failed: the nearest goal with a -!g plan handles it on top of
@@ -194,7 +199,10 @@ static void event_step(const aslc_program *p) {
       scratch->loop = 0;
       __builtin_memcpy(frame_at(p, i, i->depth), scratch, frame_stride(p));
       i->depth++;
-      continue_with(p, index);
+      /* The new plan starts at its first formula; only an empty one is
+       * finished already. */
+      if (p->plans[plan].length > 0) enqueue(p, index);
+      else continue_with(p, index);
       return;
     }
     const aslc_trigger *t = &p->triggers[trigger];

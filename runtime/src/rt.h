@@ -232,8 +232,10 @@ uint32_t aslc_rt_replace_belief(const aslc_program *p, uint32_t predicate, const
 /* A percept seen now (present, with its arguments as ground cells) or not. */
 void aslc_rt_percept(const aslc_program *p, uint32_t predicate, uint32_t present, const aslc_cell *args);
 
-/* The same for a percept without arguments: called only when it changed. */
-void aslc_rt_percept_flip(const aslc_program *p, uint32_t predicate, uint32_t present);
+/* The same for a percept without arguments: called only when it changed.
+ * `reacts`: whether some plan has a trigger for it (0 lets the inlined call
+ * shrink to a store and a count). */
+void aslc_rt_percept_flip(const aslc_program *p, uint32_t predicate, uint32_t present, uint32_t reacts);
 
 /* Goals: `!g` (owner waits; tail call flag) and `!!g` (owner ASLC_NONE).
  * post_goal0 is the same for a goal without arguments. */

@@ -1196,10 +1196,10 @@ TEST_F(RuntimeBeliefs, PerceptChangesPostEventsOnlyWhenAPlanIsRelevant) {
 
 TEST_F(RuntimeBeliefs, PerceptWithoutArgumentsFlips) {
   start();
-  aslc_rt_percept_flip(&prog, q, 1);
+  aslc_rt_percept_flip(&prog, q, 1, 1);
   EXPECT_EQ(held(q), 1u);
   EXPECT_EQ(state->beliefs_held, 1u);
-  aslc_rt_percept_flip(&prog, q, 0);
+  aslc_rt_percept_flip(&prog, q, 0, 1);
   EXPECT_EQ(held(q), 0u);
   EXPECT_EQ(state->beliefs_held, 0u);
   EXPECT_EQ(events(), (std::vector<Posted>{{addQ, kNoOwner, 0}, {delQ, kNoOwner, 0}}));
@@ -1215,20 +1215,31 @@ TEST_F(RuntimeBeliefs, PredicateWithoutTriggersChangesWithoutEvents) {
   EXPECT_EQ(belief(silent, 0)->value, 6u);
   aslc_rt_percept(&prog, silent, 0, Int(0).data());
   EXPECT_EQ(held(silent), 0u);
-  aslc_rt_percept_flip(&prog, flag, 1);
+  aslc_rt_percept_flip(&prog, flag, 1, 1);
   EXPECT_EQ(held(flag), 1u);
-  aslc_rt_percept_flip(&prog, flag, 0);
+  aslc_rt_percept_flip(&prog, flag, 0, 1);
   EXPECT_EQ(held(flag), 0u);
   EXPECT_EQ(state->event_count, 0u);
   EXPECT_TRUE(g_hooks.faults.empty());
 }
 
+TEST_F(RuntimeBeliefs, FlipOfAPerceptNothingReactsToPostsNothing) {
+  start();
+  aslc_rt_percept_flip(&prog, q, 1, 0);
+  EXPECT_EQ(held(q), 1u);
+  EXPECT_EQ(state->beliefs_held, 1u);
+  aslc_rt_percept_flip(&prog, q, 0, 0);
+  EXPECT_EQ(held(q), 0u);
+  EXPECT_EQ(state->beliefs_held, 0u);
+  EXPECT_EQ(state->event_count, 0u);
+}
+
 TEST_F(RuntimeBeliefs, FlipPostsOnlyWhenAPlanIsRelevant) {
   triggers[addQ].has_plans = 0;
   start();
-  aslc_rt_percept_flip(&prog, q, 1);
+  aslc_rt_percept_flip(&prog, q, 1, 1);
   EXPECT_EQ(state->event_count, 0u);
-  aslc_rt_percept_flip(&prog, q, 0);
+  aslc_rt_percept_flip(&prog, q, 0, 1);
   EXPECT_EQ(events(), (std::vector<Posted>{{delQ, kNoOwner, 0}}));
 }
 
