@@ -27,7 +27,7 @@ inline constexpr unsigned kCellBytes = 8;   // a tag, an arity, a size, a 32-bit
 inline constexpr unsigned kAlignment = 4;   // of every structure
 inline constexpr std::uint64_t kStateBytes = 32;       // queue heads and counts, status, maxima
 inline constexpr std::uint64_t kBeliefCountBytes = 4;  // per predicate with storage
-// A frame: plan, pc, drop depth, loop state; then its variables.
+// A frame: plan, pc, drop depth, the goal site it waits at; then its variables.
 constexpr std::uint64_t frameBytes(std::uint64_t frameCells) { return 8 + frameCells * kCellBytes; }
 constexpr std::uint64_t eventSlotBytes(std::uint64_t eventCells) { return 8 + eventCells * kCellBytes; }
 // An intention: its depth, then its frames.

@@ -1,5 +1,6 @@
 #include "analysis/PlanSteps.h"
 
+#include <algorithm>
 #include <set>
 
 #include "frontend/AstWalk.h"
@@ -104,6 +105,46 @@ bool finishesFrom(const PlanCode& code, std::size_t pc) {
   return false;
 }
 
+// The named variables of `t` outside expressions (`open`), and those inside
+// them (`valued`: an expression is evaluated, so they are certainly bound).
+void collectVariables(const Term& t, std::set<std::string>& open, std::set<std::string>& valued) {
+  if (const auto* v = t.as<Variable>()) {
+    if (!v->anonymous()) open.insert(v->name);
+  } else if (const auto* l = t.as<Literal>()) {
+    for (const TermPtr& a : l->args) collectVariables(*a, open, valued);
+  } else if (const auto* list = t.as<List>()) {
+    for (const TermPtr& e : list->elements) collectVariables(*e, open, valued);
+    if (list->tail) collectVariables(*list->tail, open, valued);
+  } else {
+    forEachVariable(t, [&](const std::string& name, SourceRange) { valued.insert(name); });
+  }
+}
+
+// Variables a context that holds has certainly bound: those of the beliefs
+// and relations of its top-level conjunction (beliefs are ground; a relation
+// on an unbound variable is false). Under `|` and `not` nothing is certain.
+void boundByContext(const Term& context, std::set<std::string>& bound) {
+  const auto* b = context.as<Binary>();
+  if (b && b->op == BinaryOp::And) {
+    boundByContext(*b->lhs, bound);
+    boundByContext(*b->rhs, bound);
+    return;
+  }
+  bool relation = b && b->op != BinaryOp::Or && b->op != BinaryOp::Unify && b->op != BinaryOp::Univ;
+  if (relation || context.as<Literal>()) {
+    forEachVariable(context, [&](const std::string& name, SourceRange) { bound.insert(name); });
+  }
+}
+
+// The variables of a goal's arguments that may be unbound when it is
+// posted: the plan that answers the goal may bind them.
+std::set<std::string> openVariables(const Term& goal, const std::set<std::string>& bound) {
+  std::set<std::string> open, valued;
+  collectVariables(goal, open, valued);
+  std::erase_if(open, [&](const std::string& v) { return valued.contains(v) || bound.contains(v); });
+  return open;
+}
+
 }  // namespace
 
 void collectReads(const Term& expression, std::vector<Signature>& into) {
@@ -137,11 +178,20 @@ PlanCode compilePlan(const Plan& plan, std::size_t index, const TriggerKey& trig
     }
   }
   if (plan.body) Compiler(code).body(*plan.body);
+  std::set<std::string> bound, triggerVars;
+  if (plan.context) boundByContext(*plan.context, bound);
+  forEachVariable(*plan.trigger.literal, [&](const std::string& name, SourceRange) { triggerVars.insert(name); });
   for (std::size_t pc = 0; pc < code.steps.size(); ++pc) {
     Step& step = code.steps[pc];
+    if (step.kind != StepKind::Achieve && step.kind != StepKind::Test) continue;
+    std::set<std::string> open = step.formula->term ? openVariables(*step.formula->term, bound) : std::set<std::string>{};
+    // A tail call drops this frame, so it may not when what the goal binds
+    // could reach this plan's trigger, which goes back to its own caller.
+    bool reachesTrigger = std::any_of(open.begin(), open.end(), [&](const std::string& v) { return triggerVars.contains(v); });
     step.tailCall = step.kind == StepKind::Achieve && step.event && step.event->signature == trigger.signature &&
                     trigger.type == TriggerType::Achieve && trigger.op == TriggerOp::Add &&
-                    finishesFrom(code, pc + 1);
+                    finishesFrom(code, pc + 1) && !reachesTrigger;
+    step.bindsBack = !step.tailCall && !open.empty();
   }
   std::set<std::string> names;
   auto add = [&names](const std::string& name, SourceRange) { names.insert(name); };

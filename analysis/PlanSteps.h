@@ -33,8 +33,12 @@ struct Step {
   SourceRange range;
   std::optional<TriggerKey> event;  // the goal or belief it acts on
   std::vector<std::uint16_t> targets;  // Branch: where it may go; Jump: one target
-  bool tailCall = false;  // Achieve: last formula, same predicate as the plan
+  bool tailCall = false;  // Achieve: last formula, same predicate as the plan, hands nothing back
   const ast::Formula* formula = nullptr;
+  // Achieve, Test: the goal has arguments that may be unbound when it runs, so
+  // the plan that answers it hands its bindings back to this frame (Jason
+  // unifies the finished goal with the formula that posted it).
+  bool bindsBack = false;
 };
 
 struct PlanCode {

@@ -454,9 +454,6 @@ class Lowerer {
       if (l->hasAnnotations) unsupported(plan.trigger.range, "an annotated trigger", "annotations are not compiled yet");
       m.triggerArgs = pattern(l->args, &vars);
     }
-    if (key.type == TriggerType::Test) {
-      unsupported(plan.trigger.range, "a test-goal plan", "test goals are answered from beliefs only so far");
-    }
     if (plan.context) m.context = query(*plan.context, vars);
 
     auto resolve = [&](std::size_t pc) {
@@ -519,16 +516,21 @@ class Lowerer {
         if (literal->hasAnnotations) unsupported(f.range, "an annotated goal", "annotations are not compiled yet");
         s.id = trigger(*step.event);
         s.args = pattern(literal->args, &vars);
+        addSite(step, s);
         return;
       case StepKind::Test:
         if (!literal) {
           unsupported(f.range, "this test goal", "a test goal is a belief query");
           return;
         }
-        if (step.event && !program_.plansFor(*step.event).empty()) {
-          unsupported(f.range, "a test goal with a '+?' plan", "test goals are answered from beliefs only so far");
-        }
         s.query = query(*f.term, vars);
+        s.id = kNone;
+        // Unanswered by the beliefs, it is posted to its +?g plans.
+        if (step.event && !program_.plansFor(*step.event).empty()) {
+          s.id = trigger(*step.event);
+          s.args = pattern(literal->args, &vars);
+          addSite(step, s);
+        }
         return;
       case StepKind::AddBelief:
       case StepKind::RemoveBelief:
@@ -565,6 +567,16 @@ class Lowerer {
         return;
       }
     }
+  }
+
+  void addSite(const analysis::Step& step, StepModel& s) {
+    if (!step.bindsBack) return;
+    if (model_.sites.size() >= kNone) {
+      unsupported(step.range, "more than 65534 goals that bind their caller's variables", "sites are 16-bit");
+      return;
+    }
+    s.site = static_cast<std::uint16_t>(model_.sites.size());
+    model_.sites.push_back(s.args);
   }
 
   // The storage the code needs must be what the analysis sized.

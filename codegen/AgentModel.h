@@ -96,11 +96,14 @@ struct StepModel {
   analysis::StepKind kind;
   SourceRange range;
   PatternRef args;           // the formula's arguments or expression
-  std::uint32_t id = 0;      // the predicate (beliefs) or trigger (goals)
+  std::uint32_t id = 0;      // the predicate (beliefs) or trigger (goals; a test goal's +?g plans, or kNone)
   std::uint16_t next = 0;    // pc after the step, jumps followed
   std::uint16_t onTrue = 0;  // Branch
   std::uint16_t onFalse = 0;
   bool tailCall = false;
+  // Achieve, Test: the goal may bind the frame's variables when it finishes:
+  // its index in AgentModel::sites, or kNone.
+  std::uint16_t site = kNone;
   const InterfaceDecl* action = nullptr;  // Action
   std::unique_ptr<Query> query;           // Branch, Test
   // A `while` test: the variables the loop binds first, unbound again before
@@ -136,6 +139,9 @@ struct AgentModel {
   std::vector<InitialModel> initialGoals;
   std::vector<RuleModel> rules;
   std::vector<ClauseModel> clauses;
+  // The arguments of the `!g` and `?g` formulas a finished goal is unified
+  // with (the runtime's sites: a waiting frame names one).
+  std::vector<PatternRef> sites;
   // Storage, from the bounds.
   analysis::SolverSize solver;
   unsigned eventCapacity = 0, eventCells = 0;

@@ -410,6 +410,7 @@ class Emitter {
     b_.SetInsertPoint(entry);
     Scope s{program, varsOf(frame), makeTrail()};
     Value* pcPtr = b_.CreateConstInBoundsGEP1_32(i8_, frame, 2, "pc");
+    sitePtr_ = b_.CreateConstInBoundsGEP1_32(i8_, frame, 6, "site");
     Value* planId = b_.CreateZExt(b_.CreateLoad(i16_, frame), i32_);
     SwitchInst* plans = b_.CreateSwitch(planId, bad);
     for (std::size_t k = 0; k < m_.plans.size(); ++k) {
@@ -432,6 +433,15 @@ class Emitter {
   }
 
   void setPc(Value* pcPtr, std::uint16_t pc) { b_.CreateStore(u16(pc), pcPtr); }
+
+  // `!g` and `?g` posted to the goal's plans: the frame waits at its site, if
+  // the goal may bind its variables (runtime/src/cycle.c hands them back).
+  // Returns the outcome of posting.
+  Value* postGoal(const StepModel& step, const Scope& s, Value* owner, Value* tail) {
+    if (step.site != kNone) b_.CreateStore(u16(step.site + 1u), sitePtr_);
+    if (step.args.count == 0) return b_.CreateCall(rtPostGoal0_, {s.program, u32(step.id), owner, tail});
+    return b_.CreateCall(rtPostGoal_, {s.program, u32(step.id), patternPtr(step.args), u32(step.args.count), s.vars, owner, tail});
+  }
 
   // The formula fails (the step returns FAIL) unless `ok`, a runtime
   // primitive's result, is non-zero; code after this runs when it is.
@@ -469,13 +479,7 @@ class Emitter {
         setPc(pcPtr, step.next);
         bool waits = step.kind == StepKind::Achieve;
         Value* owner = waits ? intention : u32(kNone);
-        Value* tail = u32(waits && step.tailCall);
-        if (step.args.count == 0) {
-          b_.CreateRet(b_.CreateCall(rtPostGoal0_, {p, u32(step.id), owner, tail}));
-        } else {
-          b_.CreateRet(b_.CreateCall(rtPostGoal_, {p, u32(step.id), patternPtr(step.args), u32(step.args.count), s.vars,
-                                                   owner, tail}));
-        }
+        b_.CreateRet(postGoal(step, s, owner, u32(waits && step.tailCall)));
         return;
       }
       case StepKind::AddBelief:
@@ -504,7 +508,13 @@ class Emitter {
         retOutcome(pcPtr, step.kind == StepKind::Branch ? step.onTrue : step.next, kContinue);
         b_.SetInsertPoint(no);
         if (step.kind == StepKind::Branch) return retOutcome(pcPtr, step.onFalse, kContinue);
-        b_.CreateRet(u32(kFail));
+        if (step.id == kNone) {
+          b_.CreateRet(u32(kFail));
+          return;
+        }
+        // Unanswered: the +?g plans answer it on this intention, which waits.
+        setPc(pcPtr, step.next);
+        b_.CreateRet(postGoal(step, s, intention, u32(0)));
         return;
       }
       case StepKind::Jump: return;
@@ -662,6 +672,7 @@ class Emitter {
     auto* initialTy = StructType::create(c_, {i32_, i32_, ptr_}, "aslc_initial");
     auto* ruleTy = StructType::create(c_, {i16_, i16_, i16_, i16_}, "aslc_rule");
     auto* clauseTy = StructType::create(c_, {ptr_, ptr_, i32_}, "aslc_clause");
+    auto* siteTy = StructType::create(c_, {ptr_, i32_}, "aslc_site");
 
     std::vector<Constant*> predicates;
     for (std::size_t k = 0; k < m_.predicates.size(); ++k) {
@@ -692,6 +703,8 @@ class Emitter {
     for (const ClauseModel& c : m_.clauses) {
       clauses.push_back(ConstantStruct::get(clauseTy, {patternPtr(c.head), patternPtr(c.body), u32(c.variables)}));
     }
+    std::vector<Constant*> sites;
+    for (const PatternRef& site : m_.sites) sites.push_back(ConstantStruct::get(siteTy, {patternPtr(site), u32(site.count)}));
     auto array = [&](const char* name, StructType* type, std::vector<Constant*> items) -> Constant* {
       if (items.empty()) return ConstantPointerNull::get(ptr_);
       return constant(name, ConstantArray::get(ArrayType::get(type, items.size()), items));
@@ -708,6 +721,7 @@ class Emitter {
         stringArray("atoms", m_.atoms), stringArray("strings", m_.strings),
         pool_, array("rules", ruleTy, rules), array("clauses", clauseTy, clauses), orNull(solver_),
         u32(m_.solver.cells), u32(m_.solver.nodes), u32(m_.solver.choices),
+        array("sites", siteTy, sites), u32(m_.sites.size()),
     };
     std::vector<Type*> types;
     for (Constant* f : fields) types.push_back(f->getType());
@@ -744,6 +758,7 @@ class Emitter {
   ArrayType* poolType_ = nullptr;
   GlobalVariable* pool_ = nullptr;
   GlobalVariable* program_ = nullptr;
+  Value* sitePtr_ = nullptr;  // in run(): the frame's site field
   GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr;
   std::vector<GlobalVariable*> beliefStores_;
   Function *rtInit_, *rtStep_, *rtStats_, *rtUnifyArgs_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,

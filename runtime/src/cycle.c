@@ -106,8 +106,25 @@ static void enqueue(const aslc_program *p, uint32_t index) {
   s->run_count++;
 }
 
-/* Pops finished plans (a return costs nothing); an intention whose stack
- * empties is done, otherwise it goes to the end of the queue. */
+/* A goal's plan has finished: its trigger, under the plan's bindings, is
+ * unified with the `!g` or `?g` the frame below waits at, as Jason does
+ * (also after a -!g plan). What does not unify binds nothing. */
+static void hand_back(const aslc_program *p, const aslc_frame *done, aslc_frame *caller) {
+  uint32_t site = caller->site;
+  const aslc_plan *plan = &p->plans[done->plan];
+  if (site == 0 || site > p->site_count || p->triggers[plan->trigger].kind < ASLC_ADD_GOAL) return; /* a belief plan answers no goal */
+  caller->site = 0;
+  aslc_cell built[ASLC_SCRATCH_CELLS];
+  if (aslc_rt_build_args(p, plan->trigger_args, plan->trigger_arg_count, done->vars, built, ASLC_SCRATCH_CELLS) < 0) return;
+  aslc_trail trail;
+  trail.count = 0;
+  const aslc_site *s = &p->sites[site - 1u];
+  aslc_rt_unify_args(p, s->args, s->count, built, caller->vars, &trail);
+}
+
+/* Pops finished plans (a return costs nothing), each handing its goal's
+ * bindings back; an intention whose stack empties is done, otherwise it
+ * goes to the end of the queue. */
 static void continue_with(const aslc_program *p, uint32_t index) {
   aslc_intention *i = intention_at(p, index);
   while (i->depth > 0) {
@@ -116,6 +133,8 @@ static void continue_with(const aslc_program *p, uint32_t index) {
     uint32_t drop_to = top->drop_to;
     i->depth--;
     if (drop_to != ASLC_NONE && drop_to < i->depth) i->depth = (uint16_t)drop_to;
+    /* The popped frame's cells are intact until a new frame is pushed. */
+    if (p->site_count > 0 && i->depth > 0) hand_back(p, top, frame_at(p, i, i->depth - 1u));
   }
   if (i->depth == 0) {
     release(p, i);

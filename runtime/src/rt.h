@@ -63,7 +63,12 @@ typedef struct aslc_frame {
   uint16_t plan;
   uint16_t pc;      /* the next step; plan length: finished */
   uint16_t drop_to; /* a -!g plan: the stack shrinks to this depth when it ends */
-  uint16_t loop;    /* reserved for `for` iteration */
+  union {
+    /* The `!g` or `?g` this frame waits at whose goal hands its bindings
+     * back: 1 + its index in the program's sites; 0: none. */
+    uint16_t site;
+    uint16_t loop; /* its former name (a new frame clears it) */
+  };
   aslc_cell vars[];
 } aslc_frame;
 
@@ -121,6 +126,13 @@ typedef struct aslc_plan {
   const aslc_cell *trigger_args; /* the trigger's arguments as a pattern */
   uint32_t trigger_arg_count;
 } aslc_plan;
+
+/* The arguments of a `!g` or `?g` formula: a finished goal's trigger is
+ * unified with them in the frame that waited (Jason's goal bindings). */
+typedef struct aslc_site {
+  const aslc_cell *args;
+  uint32_t count;
+} aslc_site;
 
 /* An initial belief (a predicate) or goal (a trigger) with ground arguments. */
 typedef struct aslc_initial {
@@ -188,6 +200,8 @@ struct aslc_program {
   const aslc_clause *clauses;
   aslc_solver *solver;
   uint32_t solver_cells, solver_nodes, solver_choices;
+  const aslc_site *sites; /* none when no goal binds its caller's variables */
+  uint32_t site_count;
 };
 
 /* ------------------------------------------------------------- primitives */

@@ -2,6 +2,7 @@
 // '!double(4, R)' ends, its trigger (with the plan's bindings applied) is
 // unified with the '!double(4, R)' of the caller, so R is bound there
 // (Jason unifies the finished goal with the formula that posted it).
+// A structure handed back is in 44-subgoal-result-structure.
 // features: print, arith, constraint, subgoal, goal-bindings
 // tight: intention_stack_depth intentions events beliefs
 //
@@ -11,19 +12,21 @@
 //   .print(R)                                     -> 8
 //   !double(R, S): X = 8, Y = 16: S = 16
 //   .print(S)                                     -> 16
-//   !swap(pair(a, b), P): the plan binds Q = pair(b, a): P = pair(b,a)
-//   .print(P)                                     -> pair(b,a)
+//   !outer(T): +!outer(Z) calls !double(3, Z) as its last formula (another
+//              predicate: no tail call, so its frame waits): Z = 6; then
+//              outer(Z) = outer(6) ends: T = 6
+//   .print(T)                                     -> 6
 // Expected stdout:
 //   8
 //   16
-//   pair(b,a)
+//   6
 !main.
 +!main <-
     !double(4, R);
     .print(R);
     !double(R, S);
     .print(S);
-    !swap(pair(a, b), P);
-    .print(P).
+    !outer(T);
+    .print(T).
 +!double(X, Y) <- Y = X * 2.
-+!swap(pair(A, B), Q) <- Q = pair(B, A).
++!outer(Z) <- !double(3, Z).

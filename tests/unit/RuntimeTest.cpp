@@ -1577,6 +1577,108 @@ TEST_F(RuntimeCycle, UnhandledFailureDropsOnlyItsOwnIntention) {
   EXPECT_EQ(g_hooks.dropped[0].second, "a");
 }
 
+// Goal bindings: +!main <- !g(R); <records R>.  +!g(Y) <- <binds Y>.
+// When g's plan ends, its trigger g(Y) under its bindings is unified with
+// the g(R) main waits at (its site): R gets Y's value, as in Jason.
+class RuntimeGoalBindings : public RuntimeCycle {
+ protected:
+  Cells slot0 = Var(0);  // the one argument of every site and trigger here: the frame's slot 0
+  aslc_site site{slot0.data(), 1};
+
+  // A plan whose trigger has the argument slot0.
+  uint16_t planWithArg(uint16_t forTrigger, std::vector<Step> steps) {
+    uint16_t id = plan(forTrigger, std::move(steps));
+    plans[id].trigger_args = slot0.data();
+    plans[id].trigger_arg_count = 1;
+    return id;
+  }
+  // `!goal(X)` with X in slot 0; the frame waits at the site or at none.
+  Step await(uint16_t goal, bool atSite) {
+    return [goal, atSite](const aslc_program* p, uint32_t i, aslc_frame* f) {
+      if (atSite) f->site = 1;
+      return aslc_rt_post_goal(p, goal, f->vars, 1, f->vars, i, 0);
+    };
+  }
+  Step bind(int32_t value) {
+    return [value](const aslc_program*, uint32_t, aslc_frame* f) {
+      f->vars[0] = Int(value)[0];
+      return uint32_t{ASLC_CONTINUE};
+    };
+  }
+  Step record() {
+    return [](const aslc_program*, uint32_t, aslc_frame* f) {
+      const aslc_cell& v = f->vars[0];
+      g_agent.trace.push_back(v.tag == ASLC_INT ? std::to_string(static_cast<int32_t>(v.value)) : "_");
+      return uint32_t{ASLC_CONTINUE};
+    };
+  }
+  void startWithSite() {
+    build();
+    prog.sites = &site;
+    prog.site_count = 1;
+    aslc_rt_init(&prog);
+  }
+};
+
+TEST_F(RuntimeGoalBindings, FinishedGoalBindsTheVariablesOfTheFrameThatWaits) {
+  uint16_t main = goal(kA), g = goal(kG);
+  plan(main, {await(g, true), record()});
+  planWithArg(g, {bind(8)});
+  initialGoal(main);
+  startWithSite();
+  runToEnd();
+  EXPECT_EQ(g_agent.trace, Trace{"8"});
+}
+
+TEST_F(RuntimeGoalBindings, FrameWaitingAtNoSiteGetsNothing) {
+  uint16_t main = goal(kA), g = goal(kG);
+  plan(main, {await(g, false), record()});
+  planWithArg(g, {bind(8)});
+  initialGoal(main);
+  startWithSite();
+  runToEnd();
+  EXPECT_EQ(g_agent.trace, Trace{"_"});
+}
+
+// +!main <- !o(T); <records T>.  +!o(Z) <- !g(Z).  g binds 6: both frames
+// end in the same cycle, each handing back to the one below.
+TEST_F(RuntimeGoalBindings, BindingsGoDownThroughFramesThatEndTogether) {
+  uint16_t main = goal(kA), o = goal(kB), g = goal(kG);
+  plan(main, {await(o, true), record()});
+  planWithArg(o, {await(g, true)});
+  planWithArg(g, {bind(6)});
+  initialGoal(main);
+  startWithSite();
+  runToEnd();
+  EXPECT_EQ(g_agent.trace, Trace{"6"});
+}
+
+// Jason unifies the -!g trigger with the caller's !g(R) when the failure
+// plan ends, too: +!g(Y) <- .fail.  -!g(Y) <- <binds Y to 5>.
+TEST_F(RuntimeGoalBindings, FailurePlanHandsItsBindingsBack) {
+  uint16_t main = goal(kA), dg = failureGoal(kG), g = goal(kG, dg);
+  plan(main, {await(g, true), record()});
+  planWithArg(g, {failing()});
+  planWithArg(dg, {bind(5)});
+  initialGoal(main);
+  startWithSite();
+  runToEnd();
+  EXPECT_EQ(g_agent.trace, Trace{"5"});
+  EXPECT_TRUE(g_hooks.dropped.empty());
+}
+
+// A value that does not unify with the site (main's slot is already 3 and
+// g ends with 8) binds nothing and changes nothing.
+TEST_F(RuntimeGoalBindings, ValueThatDoesNotUnifyChangesNothing) {
+  uint16_t main = goal(kA), g = goal(kG);
+  plan(main, {bind(3), await(g, true), record()});
+  planWithArg(g, {bind(8)});
+  initialGoal(main);
+  startWithSite();
+  runToEnd();
+  EXPECT_EQ(g_agent.trace, Trace{"3"});
+}
+
 TEST_F(RuntimeCycle, FailureIsHandledByTheNearestGoalWithAFailurePlan) {
   // +!g <- !h; print(g-after). +!h <- !k; print(h-after). +!k <- .fail.
   // -!g <- print(recover). Neither k nor h has a failure plan; g's handles

@@ -1,15 +1,14 @@
 // Constructs inside the profile that code generation does not compile yet:
 // each is an error naming the construct, never a silent change. (Rules and
-// `for` loops compile: they are here to show they are no error.)
+// `for` loops and test-goal plans compile: they are here to show they are
+// no error.)
 near(X) :- X < 3.
 seen(1)[source(self)].
 // expected-error@-1:1 {{an annotated belief is not compiled yet: annotations are not compiled yet}}
 !start.
 +!start <- for (seen(X)) { .print(X) }; ?where(W); .print(W); move(1).
-// expected-error@-1:41 {{a test goal with a '+?' plan is not compiled yet: test goals are answered from beliefs only so far}}
-// expected-error@-2:63 {{action 'move' without a declaration is not compiled yet: compiled actions need their types: give an --interface or --board}}
+// expected-error@-1:63 {{action 'move' without a declaration is not compiled yet: compiled actions need their types: give an --interface or --board}}
 +?where(here).
-// expected-error@-1:1 {{a test-goal plan is not compiled yet: test goals are answered from beliefs only so far}}
 +!g(X) : near(X) <- .print(X).
 // expected-warning@-1:1 {{this plan can never run: nothing posts '+!g/1'}}
 seen(2).
