@@ -125,16 +125,22 @@ static void hand_back(const aslc_program *p, const aslc_frame *done, aslc_frame 
 /* Pops finished plans (a return costs nothing), each handing its goal's
  * bindings back; an intention whose stack empties is done, otherwise it
  * goes to the end of the queue. */
+/* A finished frame, already off the stack (or never on it), leaves: the
+ * frames its -!g plan handled go with it, and its goal's bindings go to the
+ * frame below. */
+static void leave(const aslc_program *p, aslc_intention *i, const aslc_frame *done) {
+  uint32_t drop_to = done->drop_to;
+  if (drop_to != ASLC_NONE && drop_to < i->depth) i->depth = (uint16_t)drop_to;
+  if (p->site_count > 0 && i->depth > 0) hand_back(p, done, frame_at(p, i, i->depth - 1u));
+}
+
 static void continue_with(const aslc_program *p, uint32_t index) {
   aslc_intention *i = intention_at(p, index);
   while (i->depth > 0) {
     aslc_frame *top = frame_at(p, i, i->depth - 1u);
     if (top->pc < p->plans[top->plan].length) break;
-    uint32_t drop_to = top->drop_to;
     i->depth--;
-    if (drop_to != ASLC_NONE && drop_to < i->depth) i->depth = (uint16_t)drop_to;
-    /* The popped frame's cells are intact until a new frame is pushed. */
-    if (p->site_count > 0 && i->depth > 0) hand_back(p, top, frame_at(p, i, i->depth - 1u));
+    leave(p, i, top); /* the popped frame's cells are intact until a new frame is pushed */
   }
   if (i->depth == 0) {
     release(p, i);
@@ -204,24 +210,30 @@ static void event_step(const aslc_program *p) {
     s->event_count--;
     if (stopped(p)) return;
     if (plan >= 0) {
+      bool empty = p->plans[plan].length == 0;
+      if (empty && owner == ASLC_NONE) return; /* a new intention that would end at once: none starts */
       uint32_t index = owner != ASLC_NONE ? owner : new_intention(p);
       if (index == ASLC_NONE) return;
       aslc_intention *i = intention_at(p, index);
       if (tail) i->depth--; /* the finished caller's frame goes now */
-      if (i->depth >= p->stack_capacity) {
-        aslc_rt_fault(p, ASLC_FAULT_STACK_FULL);
-        return;
-      }
       scratch->plan = (uint16_t)plan;
       scratch->pc = 0;
       scratch->drop_to = (uint16_t)drop_to;
       scratch->loop = 0;
+      if (empty) {
+        /* An empty plan is finished already: it never takes a stack slot
+         * (the analysis counts none for it). */
+        leave(p, i, scratch);
+        continue_with(p, index);
+        return;
+      }
+      if (i->depth >= p->stack_capacity) {
+        aslc_rt_fault(p, ASLC_FAULT_STACK_FULL);
+        return;
+      }
       __builtin_memcpy(frame_at(p, i, i->depth), scratch, frame_stride(p));
       i->depth++;
-      /* The new plan starts at its first formula; only an empty one is
-       * finished already. */
-      if (p->plans[plan].length > 0) enqueue(p, index);
-      else continue_with(p, index);
+      enqueue(p, index); /* the new plan starts at its first formula */
       return;
     }
     const aslc_trigger *t = &p->triggers[trigger];
@@ -261,8 +273,11 @@ static void intention_step(const aslc_program *p) {
 static void observe(const aslc_program *p) {
   aslc_state *s = p->state;
   aslc_stats *m = &s->stats;
-  for (uint32_t k = 0; k < p->intention_capacity; ++k) {
-    uint16_t depth = intention_at(p, k)->depth;
+  /* Only event_step's push deepens a stack, and it queues that intention
+   * last: checking the last one queued sees every new maximum. */
+  if (s->run_count > 0) {
+    uint32_t last = p->run_queue[(s->run_head + s->run_count - 1u) % p->intention_capacity];
+    uint16_t depth = intention_at(p, last)->depth;
     if (depth > m->intention_stack_depth) m->intention_stack_depth = depth;
   }
   if (s->intentions_live > m->intentions) m->intentions = s->intentions_live;

@@ -26,11 +26,17 @@ set(codegen_tests
   two-agents            # two agents in one program, stepped in turns
   emit-kinds            # --emit asm/llvm, -O0..-Os
   run-exit-codes)       # aslc run: exit statuses, stdout and stderr
+# ram-matches-analysis compiles every conformance program twice; under the
+# sanitizers aslc runs several times slower.
+set(codegen_timeout 180)
+if(ASLC_SANITIZE)
+  set(codegen_timeout 900)
+endif()
 foreach(name ${codegen_tests})
   add_test(NAME codegen.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh $<TARGET_FILE:aslc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(codegen.${name} PROPERTIES
     LABELS codegen
-    TIMEOUT 180
+    TIMEOUT ${codegen_timeout}
     ENVIRONMENT "${codegen_tools}")
 endforeach()
