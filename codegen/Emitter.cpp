@@ -256,37 +256,34 @@ class Emitter {
         b_.CreateBr(failure);
         return {entry, failure};
       }
-      case Query::Kind::Test: {
-        Value* mark = entryAlloca(i32_, "test.mark");
-        BasicBlock* entry = block("test");
-        BasicBlock* retry = block("test.retry");
-        b_.SetInsertPoint(entry);
-        b_.CreateStore(b_.CreateLoad(i32_, trailCount(s)), mark);
-        Value* ok = b_.CreateCall(rtTest_, {s.program, patternPtr(q.pattern), s.vars, s.trail});
-        b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), success, failure);
-        b_.SetInsertPoint(retry);
-        b_.CreateCall(rtUndo_, {s.vars, s.trail, b_.CreateLoad(i32_, mark)});
-        b_.CreateBr(failure);
-        return {entry, retry};
-      }
+      case Query::Kind::Test: return emitCalledQuery("test", rtTest_, nullptr, q, s, success, failure);
       case Query::Kind::Belief: return emitBeliefQuery(q, s, success, failure);
-      case Query::Kind::Rule: {
-        // The solver keeps the call's choice points for the retry.
-        Value* mark = entryAlloca(i32_, "rule.mark");
-        BasicBlock* entry = block("rule");
-        BasicBlock* retry = block("rule.retry");
-        b_.SetInsertPoint(entry);
-        b_.CreateStore(b_.CreateLoad(i32_, trailCount(s)), mark);
-        Value* ok = b_.CreateCall(rtRuleFirst_, {s.program, patternPtr(q.pattern), s.vars, s.trail});
-        b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), success, failure);
-        b_.SetInsertPoint(retry);
-        b_.CreateCall(rtUndo_, {s.vars, s.trail, b_.CreateLoad(i32_, mark)});
-        ok = b_.CreateCall(rtRuleNext_, {s.program, s.vars, s.trail});
-        b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), success, failure);
-        return {entry, retry};
-      }
+      // The solver keeps the call's choice points for the retry.
+      case Query::Kind::Rule: return emitCalledQuery("rule", rtRuleFirst_, rtRuleNext_, q, s, success, failure);
     }
     return {failure, failure};
+  }
+
+  // A query the runtime answers: `first` finds a solution; a retry undoes
+  // the bindings made since and asks `next` for another (none without it).
+  Goal emitCalledQuery(const char* name, Function* first, Function* next, const Query& q, const Scope& s,
+                       BasicBlock* success, BasicBlock* failure) {
+    Value* mark = entryAlloca(i32_, "query.mark");
+    BasicBlock* entry = block(name);
+    BasicBlock* retry = block("query.retry");
+    b_.SetInsertPoint(entry);
+    b_.CreateStore(b_.CreateLoad(i32_, trailCount(s)), mark);
+    Value* ok = b_.CreateCall(first, {s.program, patternPtr(q.pattern), s.vars, s.trail});
+    b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), success, failure);
+    b_.SetInsertPoint(retry);
+    b_.CreateCall(rtUndo_, {s.vars, s.trail, b_.CreateLoad(i32_, mark)});
+    if (!next) {
+      b_.CreateBr(failure);
+      return {entry, retry};
+    }
+    ok = b_.CreateCall(next, {s.program, s.vars, s.trail});
+    b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), success, failure);
+    return {entry, retry};
   }
 
   static bool callsRule(const Query& q) {
