@@ -164,30 +164,28 @@ std::optional<unsigned> structuralStackDepth(const Program& program, const std::
 // plans for. A percept it never looks at cannot change what it does, so it
 // costs neither a belief slot nor a poll.
 std::vector<Signature> perceptsOf(const Program& program) {
-  std::vector<Signature> percepts;
+  std::vector<Signature> used;  // in the order of first use
   std::set<Signature> seen;
-  auto used = [&](const Signature& sig) {
-    if (!seen.insert(sig).second) return;
-    if (program.interface()) {
-      if (program.percept(sig)) percepts.push_back(sig);
-    } else if (!program.agentManaged(sig) && sig.name != "true" && sig.name != "false") {
-      // Without an interface, a belief the agent reads, or has a plan for,
-      // but never holds itself can only come from the environment.
-      percepts.push_back(sig);
-    }
+  auto use = [&](const Signature& sig) {
+    if (seen.insert(sig).second) used.push_back(sig);
   };
-  for (const auto& [sig, _] : program.inventory().beliefsRead) used(sig);
+  for (const auto& [sig, _] : program.inventory().beliefsRead) use(sig);
   for (const auto& [key, _] : program.plansByTrigger()) {
-    if (key.type == TriggerType::Belief && key.op != TriggerOp::GoalState) used(key.signature);
+    if (key.type == TriggerType::Belief && key.op != TriggerOp::GoalState) use(key.signature);
   }
-  // Declaration order, so the poll order follows the interface file.
+  std::vector<Signature> percepts;
   if (const Interface* interface = program.interface()) {
-    std::vector<Signature> ordered;
+    // Declaration order, so the poll order follows the interface file.
     for (const InterfaceDecl& d : interface->decls()) {
       Signature sig{d.name, d.params.size()};
-      if (d.kind == InterfaceDecl::Kind::Percept && seen.count(sig) && program.percept(sig)) ordered.push_back(sig);
+      if (d.kind == InterfaceDecl::Kind::Percept && seen.count(sig)) percepts.push_back(sig);
     }
-    percepts = std::move(ordered);
+    return percepts;
+  }
+  // Without an interface, a belief the agent reads, or has a plan for, but
+  // never holds itself can only come from the environment.
+  for (const Signature& sig : used) {
+    if (!program.agentManaged(sig) && sig.name != "true" && sig.name != "false") percepts.push_back(sig);
   }
   return percepts;
 }

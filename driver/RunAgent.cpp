@@ -206,6 +206,7 @@ std::optional<std::vector<std::string>> buildProgram(const RunOptions& r, const 
   }
   bool rp2040 = r.target == analysis::Target::Rp2040;
   bool maze = r.env == "maze";
+  const BuiltinEnvironment simulation = mazeEnvironment();
   std::vector<std::string> environment;  // what the agent program links
   std::optional<RemoteEnvironment> remote;
   if (maze && rp2040) {
@@ -217,7 +218,7 @@ std::optional<std::vector<std::string>> buildProgram(const RunOptions& r, const 
     }
     environment = {(dir / "remote-environment.c").string()};
   } else if (maze) {
-    environment = mazeEnvironment().sources;
+    environment = simulation.sources;
   } else if (r.env == "none" || r.env == "stub") {
     environment = {(dir / "environment.c").string()};
   } else {
@@ -236,7 +237,7 @@ std::optional<std::vector<std::string>> buildProgram(const RunOptions& r, const 
   std::vector<std::string> flags = {"-std=c11", "-w", "-DASLC_AGENT=" + model.name,
                                     "-DASLC_MAX_CYCLES=" + std::to_string(r.maxCycles) + "u", "-I" + dir.string(),
                                     "-I" + harness};
-  if (maze) flags.push_back(mazeEnvironment().include);
+  if (maze) flags.push_back(simulation.include);
   std::vector<std::string> command;
   std::string program = (dir / "agent.elf").string();
   if (!rp2040) {
@@ -265,8 +266,7 @@ std::optional<std::vector<std::string>> buildProgram(const RunOptions& r, const 
     command = {hostCompiler(), "-O2"};
     command.insert(command.end(), flags.begin(), flags.end());
     command.push_back((dir / "environment-server.c").string());
-    std::vector<std::string> sim = mazeEnvironment().sources;
-    command.insert(command.end(), sim.begin(), sim.end());
+    command.insert(command.end(), simulation.sources.begin(), simulation.sources.end());
     command.insert(command.end(), {"-o", server});
     if (!compile(command, dir)) return std::nullopt;
     run.insert(run.end(), {"--environment", server});

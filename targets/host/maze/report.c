@@ -65,23 +65,32 @@ static void draw_lines(FILE *out, const maze *m) {
   fputs("</g>\n", out);
 }
 
-/* The route, each leg shifted to the right of its direction of travel,
- * with an arrowhead halfway. */
+/* Leg k of the route (from stop k-1 to stop k), drawn to the right of its
+ * direction of travel: its ends and its direction (dx, dy), y pointing down. */
+typedef struct {
+  double x1, y1, x2, y2;
+  int dx, dy;
+} leg;
+
+static leg leg_of(const robot *r, unsigned k) {
+  const maze_node *a = &r->maze->nodes[r->path[k - 1]], *b = &r->maze->nodes[r->path[k]];
+  int dx = (b->col > a->col) - (b->col < a->col), dy = (b->row > a->row) - (b->row < a->row);
+  double ox = -dy * ROUTE_OFFSET, oy = dx * ROUTE_OFFSET; /* right of (dx, dy) */
+  return (leg){x_of(a->col) + ox, y_of(a->row) + oy, x_of(b->col) + ox, y_of(b->row) + oy, dx, dy};
+}
+
+/* The route, with an arrowhead halfway along each leg. */
 static void draw_route(FILE *out, const robot *r) {
-  const maze *m = r->maze;
   fputs("<g stroke=\"#e8590c\" stroke-width=\"3\" fill=\"none\" stroke-linejoin=\"round\">\n<polyline points=\"", out);
   for (unsigned k = 1; k < r->path_length; ++k) {
-    const maze_node *a = &m->nodes[r->path[k - 1]], *b = &m->nodes[r->path[k]];
-    int dx = (b->col > a->col) - (b->col < a->col), dy = (b->row > a->row) - (b->row < a->row);
-    double ox = -dy * ROUTE_OFFSET, oy = dx * ROUTE_OFFSET; /* right of (dx, dy), y pointing down */
-    fprintf(out, "%g,%g %g,%g ", x_of(a->col) + ox, y_of(a->row) + oy, x_of(b->col) + ox, y_of(b->row) + oy);
+    leg l = leg_of(r, k);
+    fprintf(out, "%g,%g %g,%g ", l.x1, l.y1, l.x2, l.y2);
   }
   fputs("\"/>\n</g>\n<g fill=\"#e8590c\">\n", out);
   for (unsigned k = 1; k < r->path_length; ++k) {
-    const maze_node *a = &m->nodes[r->path[k - 1]], *b = &m->nodes[r->path[k]];
-    int dx = (b->col > a->col) - (b->col < a->col), dy = (b->row > a->row) - (b->row < a->row);
-    double cx = (x_of(a->col) + x_of(b->col)) / 2 - dy * ROUTE_OFFSET;
-    double cy = (y_of(a->row) + y_of(b->row)) / 2 + dx * ROUTE_OFFSET;
+    leg l = leg_of(r, k);
+    double cx = (l.x1 + l.x2) / 2, cy = (l.y1 + l.y2) / 2;
+    int dx = l.dx, dy = l.dy;
     /* A triangle pointing along (dx, dy). */
     fprintf(out, "<path d=\"M%g,%g L%g,%g L%g,%g Z\"/>\n", cx + dx * 6, cy + dy * 6, cx - dx * 4 - dy * 4,
             cy - dy * 4 + dx * 4, cx - dx * 4 + dy * 4, cy - dy * 4 - dx * 4);
