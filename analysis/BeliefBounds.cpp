@@ -35,13 +35,14 @@ bool isGround(const Term& t) {
 struct AddSite {
   const Formula* formula;
   const Plan* plan;
+  std::size_t planIndex;
 };
 
-void collectSites(const Body& body, const Plan& plan, std::map<Signature, std::vector<AddSite>>& adds,
+void collectSites(const Body& body, const Plan& plan, std::size_t index, std::map<Signature, std::vector<AddSite>>& adds,
                   std::map<Signature, std::vector<AddSite>>& replaces) {
   forEachFormula(body, [&](const Formula& f) {
     if (f.kind != FormulaKind::AddBelief && f.kind != FormulaKind::ReplaceBelief) return;
-    if (auto sig = signatureOf(*f.term)) (f.kind == FormulaKind::AddBelief ? adds : replaces)[*sig].push_back({&f, &plan});
+    if (auto sig = signatureOf(*f.term)) (f.kind == FormulaKind::AddBelief ? adds : replaces)[*sig].push_back({&f, &plan, index});
   });
 }
 
@@ -114,40 +115,21 @@ std::optional<unsigned> siteInstances(const Program& program, const AddSite& sit
 
 }  // namespace
 
-unsigned cellsOf(const Term& term) {
-  switch (term.kind) {
-    case TermKind::Literal: {
-      const auto* l = term.as<Literal>();
-      unsigned cells = 1;
-      for (const TermPtr& a : l->args) cells += cellsOf(*a);
-      return cells;
-    }
-    case TermKind::List: {
-      const auto* l = term.as<List>();
-      unsigned cells = 1;
-      for (const TermPtr& e : l->elements) cells += cellsOf(*e) + 1;
-      if (l->tail) cells += cellsOf(*l->tail);
-      return cells;
-    }
-    default: return 1;
-  }
-}
-
 std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations& declarations,
-                                      const std::vector<Signature>& percepts, const SourceManager& sources,
-                                      DiagnosticEngine& diags, bool& complete) {
+                                      const std::vector<Signature>& percepts, const TermWidths& widths,
+                                      const SourceManager& sources, DiagnosticEngine& diags, bool& complete) {
   const Agent& agent = program.agent();
   std::map<Signature, std::vector<AddSite>> adds;
   std::map<Signature, std::vector<AddSite>> replaces;
-  for (const Plan& p : agent.plans) {
-    if (p.body) collectSites(*p.body, p, adds, replaces);
+  for (std::size_t i = 0; i < agent.plans.size(); ++i) {
+    if (agent.plans[i].body) collectSites(*agent.plans[i].body, agent.plans[i], i, adds, replaces);
   }
   std::map<Signature, std::set<std::string>> initial;  // distinct initial beliefs
   std::map<Signature, unsigned> initialCells;
   for (const Belief& b : agent.beliefs) {
     if (auto sig = signatureOf(*b.literal)) {
       initial[*sig].insert(std::string(sources.text(b.literal->range)));
-      initialCells[*sig] = std::max(initialCells[*sig], cellsOf(*b.literal) - 1);
+      initialCells[*sig] = std::max(initialCells[*sig], widths.argumentCells(*b.literal, std::nullopt));
     }
   }
 
@@ -179,7 +161,7 @@ std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations
     std::vector<AddSite> growing = adds[sig];
     if (!adds[sig].empty()) growing.insert(growing.end(), replaces[sig].begin(), replaces[sig].end());
     for (const AddSite& site : growing) {
-      bound.cellsEach = std::max(bound.cellsEach, cellsOf(*site.formula->term) - 1);
+      bound.cellsEach = std::max(bound.cellsEach, widths.argumentCells(*site.formula->term, site.planIndex));
       if (isGround(*site.formula->term)) {
         std::string text(sources.text(site.formula->term->range));
         if (!initial[sig].contains(text) && groundAdds.insert(text).second) ++count;
@@ -194,7 +176,7 @@ std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations
     }
     if (!groundAdds.empty() || !adds[sig].empty()) why += " + added by '+" + sig.name + "'";
     for (const AddSite& site : replaces[sig]) {
-      bound.cellsEach = std::max(bound.cellsEach, cellsOf(*site.formula->term) - 1);
+      bound.cellsEach = std::max(bound.cellsEach, widths.argumentCells(*site.formula->term, site.planIndex));
     }
     if (!replaces[sig].empty()) {
       // `-+b` removes one b and adds one: it never grows a non-empty set.

@@ -6,6 +6,7 @@
 
 #include "analysis/Bounds.h"
 #include "analysis/Declarations.h"
+#include "analysis/TermWidths.h"
 
 namespace aslc::analysis {
 
@@ -13,11 +14,7 @@ namespace aslc::analysis {
 // declared capacity. `percepts` hold one instance each (a percept function
 // returns one value).
 std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations& declarations,
-                                      const std::vector<Signature>& percepts, const SourceManager& sources,
-                                      DiagnosticEngine& diags, bool& complete);
-
-// Term cells a term needs: one per atomic value, plus one per structure,
-// list element and argument inside it.
-unsigned cellsOf(const ast::Term& term);
+                                      const std::vector<Signature>& percepts, const TermWidths& widths,
+                                      const SourceManager& sources, DiagnosticEngine& diags, bool& complete);
 
 }  // namespace aslc::analysis

@@ -292,19 +292,20 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
 
   Explorer explorer(program, sources, percepts);
   const std::vector<PlanCode>& code = explorer.plans();
+  TermWidths widths = computeTermWidths(program, percepts, diags, b.complete);
   for (const PlanCode& plan : code) {
     // Terms are built on the C stack while a formula runs; a frame keeps
     // only its variables.
-    b.frameCells = std::max(b.frameCells, static_cast<unsigned>(plan.variables));
+    b.frameCells = std::max(b.frameCells, widths.frames[plan.planIndex].cells);
     for (const Step& step : plan.steps) {
       if (step.event && step.kind != StepKind::Branch) {
-        b.eventCells = std::max(b.eventCells, cellsOf(*step.formula->term) - 1);
+        b.eventCells = std::max(b.eventCells, widths.argumentCells(*step.formula->term, plan.planIndex));
       }
     }
   }
   // Events also come from initial beliefs and percepts: their arguments too.
-  for (const InitialGoal& g : program.agent().initialGoals) b.eventCells = std::max(b.eventCells, cellsOf(*g.literal) - 1);
-  for (const Belief& belief : program.agent().beliefs) b.eventCells = std::max(b.eventCells, cellsOf(*belief.literal) - 1);
+  for (const InitialGoal& g : program.agent().initialGoals) b.eventCells = std::max(b.eventCells, widths.argumentCells(*g.literal, std::nullopt));
+  for (const Belief& belief : program.agent().beliefs) b.eventCells = std::max(b.eventCells, widths.argumentCells(*belief.literal, std::nullopt));
   for (const Signature& p : percepts) b.eventCells = std::max(b.eventCells, static_cast<unsigned>(p.arity));
   b.solver = solverSize(program);
 
@@ -414,17 +415,18 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
     }
   }
 
-  b.beliefs = boundBeliefs(program, declarations, percepts, sources, diags, b.complete);
+  b.beliefs = boundBeliefs(program, declarations, percepts, widths, sources, diags, b.complete);
   for (const BeliefBound& belief : b.beliefs) b.beliefsTotal += belief.count;
   // A frame also keeps the solutions of its plan's `for` loops, which the
   // belief bounds bound.
   for (const PlanCode& plan : code) {
-    std::size_t cells = plan.variables;
-    for (const ForLoop& loop : forLoops(program.agent().plans[plan.planIndex], plan.variables, program, b.beliefs)) {
+    std::size_t cells = widths.frames[plan.planIndex].cells;
+    for (const ForLoop& loop : forLoops(program.agent().plans[plan.planIndex], cells, program, b.beliefs)) {
       cells += loop.cells();
     }
     b.frameCells = std::max(b.frameCells, static_cast<unsigned>(cells));
   }
+  b.frames = std::move(widths.frames);
   sizeMemory(b);
   if (b.complete) checkBudgets(b, declarations, diags);
   return b;

@@ -11,6 +11,7 @@
 
 #include "analysis/Program.h"
 #include "analysis/Rules.h"
+#include "analysis/TermWidths.h"
 #include "support/Diagnostics.h"
 
 namespace aslc::analysis {
@@ -74,6 +75,7 @@ struct Bounds {
   unsigned intentions = 0;
   unsigned events = 0;
   unsigned frameCells = 0;  // term storage per frame
+  std::vector<FrameLayout> frames;  // per plan: where its variables live
   unsigned eventCells = 0;  // arguments per queued event
   SolverSize solver;        // the rule solver's stacks
   std::vector<BeliefBound> beliefs;

@@ -1,6 +1,7 @@
 # Semantic analysis and static bounds of the plan library.
 aslc_library(aslc_analysis
   BeliefBounds.cpp
+  Bindings.cpp
   Bounds.cpp
   Declarations.cpp
   Explorer.cpp
@@ -9,6 +10,7 @@ aslc_library(aslc_analysis
   Program.cpp
   Report.cpp
   Rules.cpp
+  TermWidths.cpp
   NameAndTypeCheck.cpp
   PlanCheck.cpp
   PlanCheckTerms.cpp)

@@ -1,6 +1,7 @@
 #include "analysis/PlanSteps.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "frontend/AstWalk.h"
@@ -120,22 +121,6 @@ void collectVariables(const Term& t, std::set<std::string>& open, std::set<std::
   }
 }
 
-// Variables a context that holds has certainly bound: those of the beliefs
-// and relations of its top-level conjunction (beliefs are ground; a relation
-// on an unbound variable is false). Under `|` and `not` nothing is certain.
-void boundByContext(const Term& context, std::set<std::string>& bound) {
-  const auto* b = context.as<Binary>();
-  if (b && b->op == BinaryOp::And) {
-    boundByContext(*b->lhs, bound);
-    boundByContext(*b->rhs, bound);
-    return;
-  }
-  bool relation = b && b->op != BinaryOp::Or && b->op != BinaryOp::Unify && b->op != BinaryOp::Univ;
-  if (relation || context.as<Literal>()) {
-    forEachVariable(context, [&](const std::string& name, SourceRange) { bound.insert(name); });
-  }
-}
-
 // The variables of a goal's arguments that may be unbound when it is
 // posted: the plan that answers the goal may bind them.
 std::set<std::string> openVariables(const Term& goal, const std::set<std::string>& bound) {
@@ -160,7 +145,20 @@ void collectReads(const Term& expression, std::vector<Signature>& into) {
   }
 }
 
-PlanCode compilePlan(const Plan& plan, std::size_t index, const TriggerKey& trigger) {
+namespace {
+
+// What is bound before each goal of the body.
+class BoundBeforeGoals : public BindingVisitor {
+ public:
+  std::map<const Formula*, Names> before;
+  void formula(const Formula& f, const Names& bound) override {
+    if (f.kind == FormulaKind::Achieve || f.kind == FormulaKind::Test) before.emplace(&f, bound);
+  }
+};
+
+}  // namespace
+
+PlanCode compilePlan(const Plan& plan, std::size_t index, const TriggerKey& trigger, const GroundArguments& ground) {
   PlanCode code{index, trigger, {}, true, {}, 0};
   if (plan.context) {
     const auto* l = plan.context->as<Literal>();
@@ -178,13 +176,18 @@ PlanCode compilePlan(const Plan& plan, std::size_t index, const TriggerKey& trig
     }
   }
   if (plan.body) Compiler(code).body(*plan.body);
-  std::set<std::string> bound, triggerVars;
-  if (plan.context) boundByContext(*plan.context, bound);
+  // Only what is certain counts as bound here: a tail call or a goal that
+  // hands nothing back must not lose a binding Jason would make.
+  BoundBeforeGoals bound;
+  walkBindings(plan, ground, GoalBindings::Unknown, bound);
+  std::set<std::string> triggerVars;
   forEachVariable(*plan.trigger.literal, [&](const std::string& name, SourceRange) { triggerVars.insert(name); });
   for (std::size_t pc = 0; pc < code.steps.size(); ++pc) {
     Step& step = code.steps[pc];
     if (step.kind != StepKind::Achieve && step.kind != StepKind::Test) continue;
-    std::set<std::string> open = step.formula->term ? openVariables(*step.formula->term, bound) : std::set<std::string>{};
+    auto before = bound.before.find(step.formula);
+    std::set<std::string> open;
+    if (step.formula->term) open = openVariables(*step.formula->term, before != bound.before.end() ? before->second : Names{});
     // A tail call drops this frame, so it may not when what the goal binds
     // could reach this plan's trigger, which goes back to its own caller.
     bool reachesTrigger = std::any_of(open.begin(), open.end(), [&](const std::string& v) { return triggerVars.contains(v); });

@@ -6,8 +6,11 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
+#include <string>
 #include <vector>
 
+#include "analysis/Bindings.h"
 #include "analysis/Program.h"
 
 namespace aslc::analysis {
@@ -50,7 +53,8 @@ struct PlanCode {
   std::size_t variables;    // distinct named variables in the plan
 };
 
-PlanCode compilePlan(const ast::Plan& plan, std::size_t index, const TriggerKey& trigger);
+// `ground`: Program::groundArguments(), for what the trigger binds.
+PlanCode compilePlan(const ast::Plan& plan, std::size_t index, const TriggerKey& trigger, const GroundArguments& ground);
 
 // The beliefs an expression reads (literals under &, |, not).
 void collectReads(const ast::Term& expression, std::vector<Signature>& into);

@@ -11,7 +11,10 @@ std::optional<TriggerKey> keyOf(const ast::Trigger& trigger) {
 }
 
 Program::Program(const ast::Agent& agent, const Interface* interface)
-    : agent_(agent), interface_(interface), inventory_(takeInventory(agent)) {
+    : agent_(agent),
+      interface_(interface),
+      inventory_(takeInventory(agent)),
+      ground_(analysis::groundArguments(agent, GoalBindings::Unknown)) {
   for (std::size_t i = 0; i < agent.plans.size(); ++i) {
     if (auto key = keyOf(agent.plans[i].trigger)) plans_[*key].push_back(i);
   }

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "analysis/Bindings.h"
 #include "frontend/Ast.h"
 #include "frontend/Interface.h"
 #include "frontend/Inventory.h"
@@ -46,11 +47,16 @@ class Program {
   // beliefs, rule heads, beliefs it adds.
   bool agentManaged(const Signature& signature) const;
 
+  // The goal arguments every poster passes ground, counting only what is
+  // certainly bound (a finished `!g` binds nothing for sure).
+  const GroundArguments& groundArguments() const { return ground_; }
+
  private:
   const ast::Agent& agent_;
   const Interface* interface_;
   Inventory inventory_;
   std::map<TriggerKey, std::vector<std::size_t>> plans_;
+  GroundArguments ground_;
 };
 
 }  // namespace aslc::analysis

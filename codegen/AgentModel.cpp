@@ -16,7 +16,8 @@ using analysis::TriggerKey;
 
 namespace {
 
-using Variables = std::map<std::string, std::uint32_t>;
+// Each named variable of a plan or clause: its first cell and its room.
+using Variables = std::map<std::string, analysis::VariableSlot>;
 
 std::optional<OpCode> opOf(BinaryOp op) {
   switch (op) {
@@ -189,7 +190,9 @@ class Lowerer {
       case TermKind::Variable: {
         const auto& v = *term.as<Variable>();
         if (v.anonymous() || !vars) return finish(kAnon, 0, 0);
-        return finish(kVar, 0, vars->at(v.name));
+        // The arity holds the variable's room beyond its first cell.
+        const analysis::VariableSlot& slot = vars->at(v.name);
+        return finish(kVar, static_cast<std::uint8_t>(slot.cells - 1), slot.offset);
       }
       case TermKind::Number: {
         const auto& n = *term.as<Number>();
@@ -376,7 +379,10 @@ class Lowerer {
 
   ClauseModel lowerClause(const Rule& rule) {
     Variables vars;
-    auto add = [&](const std::string& name, SourceRange) { vars.emplace(name, static_cast<std::uint32_t>(vars.size())); };
+    // A clause's variables are one cell each in the solver (docs/bounds.md).
+    auto add = [&](const std::string& name, SourceRange) {
+      vars.emplace(name, analysis::VariableSlot{static_cast<unsigned>(vars.size()), 1});
+    };
     forEachVariable(*rule.head, add);
     if (rule.body) forEachVariable(*rule.body, add);
     ClauseModel clause;
@@ -435,19 +441,18 @@ class Lowerer {
   // ------------------------------------------------------------ plans
 
   PlanModel lowerPlan(const Plan& plan, std::size_t index, const TriggerKey& key, std::uint16_t triggerId) {
-    analysis::PlanCode code = analysis::compilePlan(plan, index, key);
+    analysis::PlanCode code = analysis::compilePlan(plan, index, key, program_.groundArguments());
     PlanModel m;
     m.trigger = triggerId;
-    Variables vars;
+    const analysis::FrameLayout& layout = bounds_.frames.at(index);
+    Variables vars = layout.variables;
     firstUse_.clear();
-    auto add = [&](const std::string& name, SourceRange range) {
-      if (vars.emplace(name, static_cast<std::uint32_t>(vars.size())).second) firstUse_[name] = range.begin;
-    };
+    auto add = [&](const std::string& name, SourceRange range) { firstUse_.emplace(name, range.begin); };
     forEachVariable(*plan.trigger.literal, add);
     if (plan.context) forEachVariable(*plan.context, add);
     if (plan.body) forEachVariable(*plan.body, add);
-    m.variables = static_cast<unsigned>(vars.size());
-    loops_ = analysis::forLoops(plan, vars.size(), program_, bounds_.beliefs);
+    m.variables = layout.cells;
+    loops_ = analysis::forLoops(plan, layout.cells, program_, bounds_.beliefs);
     for (const analysis::ForLoop& loop : loops_) m.loopCells += loop.cells();
     if (!kindOf(key)) unsupported(plan.trigger.range, "this trigger", "the profile check rejects it");
     if (const auto* l = plan.trigger.literal->as<Literal>()) {
@@ -550,7 +555,7 @@ class Lowerer {
         if (f.kind == FormulaKind::While) {
           std::set<std::uint32_t> local;
           forEachVariable(f, [&](const std::string& name, SourceRange) {
-            if (firstUse_.at(name) >= f.range.begin) local.insert(vars.at(name));
+            if (firstUse_.at(name) >= f.range.begin) local.insert(vars.at(name).offset);
           });
           s.resetVars.assign(local.begin(), local.end());
         }
@@ -558,8 +563,15 @@ class Lowerer {
           auto loop = std::find_if(loops_.begin(), loops_.end(), [&](const analysis::ForLoop& l) { return l.formula == &f; });
           if (loop == loops_.end()) return;
           LoopModel model{loop->offset, loop->capacity, {}};
-          for (const std::string& name : loop->stored) model.stored.push_back(vars.at(name));
-          for (const std::string& name : loop->locals) s.resetVars.push_back(vars.at(name));
+          for (const std::string& name : loop->stored) {
+            // A solution keeps one cell per variable.
+            if (vars.at(name).cells > 1) {
+              unsupported(step.range, "a 'for' loop whose variables can hold structures or lists",
+                          "a loop keeps one cell per variable and solution");
+            }
+            model.stored.push_back(vars.at(name).offset);
+          }
+          for (const std::string& name : loop->locals) s.resetVars.push_back(vars.at(name).offset);
           s.loop = std::move(model);
         }
         s.onTrue = resolve(step.targets[0]);

@@ -27,7 +27,8 @@ enum aslc_tag {
   ASLC_NIL = 6,    /* [] */
   ASLC_CONS = 7,   /* [head | tail]: two arguments follow */
   /* In patterns (constant terms of the program) only: */
-  ASLC_VAR = 8,  /* value: variable slot of the frame */
+  ASLC_VAR = 8,  /* value: the variable's first cell in the frame; arity: its room beyond that cell
+                  (a variable bound to a structure or list holds a copy of it) */
   ASLC_ANON = 9, /* `_` */
   ASLC_OP = 10,  /* value: aslc_op; `arity` operands follow */
   /* In rule bodies and rule calls (queries the runtime's solver runs): */

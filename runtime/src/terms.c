@@ -93,7 +93,8 @@ static bool arithmetic(const aslc_program *p, uint32_t op, const aslc_cell *a, c
 uint32_t aslc_rt_value(const aslc_program *p, const aslc_cell *t, const aslc_cell *vars, aslc_cell *out) {
   switch (t->tag) {
     case ASLC_VAR:
-      if (vars[t->value].tag == ASLC_FREE) return false;
+      /* Unbound, or a structure or list: no single value. */
+      if (vars[t->value].tag == ASLC_FREE || vars[t->value].size > 1) return false;
       *out = vars[t->value];
       return true;
     case ASLC_OP: {
@@ -116,16 +117,21 @@ uint32_t aslc_rt_value(const aslc_program *p, const aslc_cell *t, const aslc_cel
 int32_t aslc_rt_build(const aslc_program *p, const aslc_cell *t, const aslc_cell *vars, aslc_cell *out, uint32_t room) {
   if (room == 0) return -1;
   switch (t->tag) {
-    case ASLC_VAR:
-      *out = vars[t->value];
+    case ASLC_VAR: {
+      const aslc_cell *slot = &vars[t->value];
       /* An unbound slot is one FREE cell: a slot never bound is all zeros
        * (size 0), one unbound by undo keeps its old value. */
-      if (out->tag == ASLC_FREE) {
+      if (slot->tag == ASLC_FREE) {
+        out->tag = ASLC_FREE;
         out->arity = 0;
         out->size = 1;
         out->value = 0;
+        return 1;
       }
-      return 1;
+      if (slot->size > room) return -1;
+      __builtin_memcpy(out, slot, slot->size * sizeof *slot);
+      return slot->size;
+    }
     case ASLC_ANON: out->tag = ASLC_FREE; out->arity = 0; out->size = 1; out->value = 0; return 1;
     case ASLC_OP: return aslc_rt_value(p, t, vars, out) ? 1 : -2;
     case ASLC_STRUCT:
@@ -181,6 +187,13 @@ bool aslc_rt_equal(const aslc_cell *a, const aslc_cell *b) {
 
 /* ------------------------------------------------------------- unification */
 
+static bool ground(const aslc_cell *t) {
+  for (uint32_t k = 0; k < t->size; ++k) {
+    if (t[k].tag == ASLC_FREE) return false;
+  }
+  return true;
+}
+
 void aslc_rt_undo(aslc_cell *vars, aslc_trail *trail, uint32_t mark) {
   while (trail->count > mark) vars[trail->slots[--trail->count]].tag = ASLC_FREE;
 }
@@ -191,16 +204,17 @@ uint32_t aslc_rt_unify(const aslc_program *p, const aslc_cell *t, const aslc_cel
     case ASLC_ANON: return true;
     case ASLC_VAR: {
       aslc_cell *slot = &vars[t->value];
-      if (slot->tag != ASLC_FREE) return slot->size == 1 ? v->size == 1 && same_atomic(slot, v) : false;
-      if (v->size != 1) {
-        aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED); /* a variable bound to a structure */
+      /* Bound: its value (ground) matches as a pattern would. */
+      if (slot->tag != ASLC_FREE) return aslc_rt_unify(p, slot, v, vars, trail);
+      if (v->size > 1u + t->arity || trail->count >= ASLC_TRAIL_MAX) {
+        aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE); /* more than the room the analysis gave it */
         return false;
       }
-      if (trail->count >= ASLC_TRAIL_MAX) {
-        aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
+      if (!ground(v)) {
+        aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED); /* a structure with unbound variables inside */
         return false;
       }
-      *slot = *v;
+      __builtin_memcpy(slot, v, v->size * sizeof *v);
       trail->slots[trail->count++] = (uint16_t)t->value;
       return true;
     }
@@ -294,9 +308,39 @@ static bool order(const aslc_program *p, uint32_t op, const aslc_cell *a, const 
   }
 }
 
-static bool ground(const aslc_cell *t) {
-  for (uint32_t k = 0; k < t->size; ++k) {
-    if (t[k].tag == ASLC_FREE) return false;
+static bool is_structure(const aslc_cell *t) { return t->tag == ASLC_STRUCT || t->tag == ASLC_CONS; }
+
+/* One side of `a = b` is a single cell (a variable, a number, an
+ * expression): its value, or for an unbound variable the other side's
+ * ground value, is unified with the other side. Not inlined, so that its
+ * scratch term is on the stack once, not once per nesting level. */
+static __attribute__((noinline)) bool unify_single(const aslc_program *p, const aslc_cell *single, const aslc_cell *other,
+                                                   aslc_cell *vars, aslc_trail *trail) {
+  bool unbound = single->tag == ASLC_VAR && vars[single->value].tag == ASLC_FREE;
+  const aslc_cell *source = unbound ? other : single, *target = unbound ? single : other;
+  aslc_cell value[ASLC_SCRATCH_CELLS];
+  int32_t n = aslc_rt_build(p, source, vars, value, ASLC_SCRATCH_CELLS);
+  if (n == -1) aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
+  if (n < 0) return false; /* arithmetic on an unbound variable */
+  if (!ground(value)) {
+    aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED); /* two unbound variables, or one and an open structure */
+    return false;
+  }
+  return aslc_rt_unify(p, target, value, vars, trail);
+}
+
+/* `a = b` where both sides may have unbound variables: structures match
+ * argument by argument. */
+static bool unify_patterns(const aslc_program *p, const aslc_cell *a, const aslc_cell *b, aslc_cell *vars, aslc_trail *trail) {
+  if (a->tag == ASLC_ANON || b->tag == ASLC_ANON) return true;
+  if (!is_structure(a)) return unify_single(p, a, b, vars, trail);
+  if (!is_structure(b)) return unify_single(p, b, a, vars, trail);
+  if (a->tag != b->tag || a->arity != b->arity || a->value != b->value) return false;
+  const aslc_cell *x = a + 1, *y = b + 1;
+  for (uint32_t k = 0; k < a->arity; ++k) {
+    if (!unify_patterns(p, x, y, vars, trail)) return false;
+    x += x->size;
+    y += y->size;
   }
   return true;
 }
@@ -304,7 +348,12 @@ static bool ground(const aslc_cell *t) {
 bool aslc_rt_relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars, aslc_trail *trail) {
   const aslc_cell *lhs = e + 1, *rhs = e + 1 + e[1].size;
   switch (e->value) {
-    case ASLC_OP_UNIFY:
+    case ASLC_OP_UNIFY: {
+      uint32_t mark = trail->count;
+      bool ok = unify_patterns(p, lhs, rhs, vars, trail);
+      if (!ok) aslc_rt_undo(vars, trail, mark);
+      return ok;
+    }
     case ASLC_OP_EQ:
     case ASLC_OP_NE: {
       aslc_cell a[ASLC_SCRATCH_CELLS], b[ASLC_SCRATCH_CELLS];
@@ -315,18 +364,6 @@ bool aslc_rt_relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars
         return false;
       }
       if (na < 0 || nb < 0) return false; /* arithmetic on an unbound variable */
-      if (e->value == ASLC_OP_UNIFY) {
-        uint32_t mark = trail->count;
-        bool ok;
-        if (ground(b)) ok = aslc_rt_unify(p, lhs, b, vars, trail);
-        else if (ground(a)) ok = aslc_rt_unify(p, rhs, a, vars, trail);
-        else {
-          aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED); /* two open terms */
-          return false;
-        }
-        if (!ok) aslc_rt_undo(vars, trail, mark);
-        return ok;
-      }
       bool same = ground(a) && ground(b) && aslc_rt_equal(a, b);
       return e->value == ASLC_OP_EQ ? same : !same;
     }

@@ -6,7 +6,7 @@
 # `aslc compile`, never a silent change): their cases are skipped, not
 # dropped, and run again as soon as the tag leaves this list. `recursion`:
 # the bounds analysis rejects non-tail recursion through `!`.
-set(ASLC_CONFORMANCE_UNSUPPORTED "compound-binding,recursion" CACHE STRING
+set(ASLC_CONFORMANCE_UNSUPPORTED "recursion" CACHE STRING
   "Comma-separated feature tags (see the '// features:' lines in tests/conformance) whose conformance cases are skipped")
 # The environment variable is one comma-separated list; a CMake list works too.
 string(REPLACE ";" "," conformance_unsupported "${ASLC_CONFORMANCE_UNSUPPORTED}")

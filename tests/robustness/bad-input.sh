@@ -315,13 +315,15 @@ case $case_name in
     ;;
 
   long-list-line)
-    # A valid 1 MiB line: a list of 1000 strings (the longest list allowed)
-    # of 1 KiB each.
+    # A 1 MiB line: a list of 1000 strings (the longest list the parser
+    # allows) of 1 KiB each. It parses; the compiled profile builds terms of
+    # at most 32 cells, so the analysis reports exactly one error, at the list.
     item="\"$(repeat 1024 b)\""
     { printf '!g.\n+!g <- X = [%s' "$item"; repeat 999 ",$item"; printf ']; .print(X).\n'; } >long.asl
     json long.asl
-    expect_exit 0
-    expect_no_errors
+    expect_exit 1
+    expect_count 1 '"severity":"error"'
+    expect_at unbounded-term 2 12
     ;;
 
   long-line-many-plans)

@@ -119,6 +119,8 @@ Cells Float(float f) {
 Cells Atom(uint32_t atom) { return {cell(ASLC_ATOM, 0, 1, atom)}; }
 Cells Str(uint32_t string) { return {cell(ASLC_STRING, 0, 1, string)}; }
 Cells Var(uint32_t slot) { return {cell(ASLC_VAR, 0, 1, slot)}; }
+// A variable with room for a term of `cells` cells from `slot` on.
+Cells RoomVar(uint32_t slot, uint8_t cells) { return {cell(ASLC_VAR, static_cast<uint8_t>(cells - 1), 1, slot)}; }
 Cells Anon() { return {cell(ASLC_ANON, 0, 1, 0)}; }
 Cells Nil() { return {cell(ASLC_NIL, 0, 1, 0)}; }
 Cells Free() { return {cell(ASLC_FREE, 0, 1, 0)}; }
@@ -496,19 +498,52 @@ TEST_F(RuntimeUnify, ListsOfDifferentLengthsDoNotUnify) {
   EXPECT_TRUE(g_hooks.faults.empty());
 }
 
-// The current limit: a variable holds one cell, so binding it to a structure
-// or a non-empty list (Jason: [a,b|T] = [a,b,c] gives T = [c]) is a fault.
-// It must stop the agent cleanly: no binding left behind, nothing written.
-TEST_F(RuntimeUnify, VariableBoundToAListFaultsUnsupportedForNow) {
-  vars[1] = cell(ASLC_INT, 0, 1, 99);  // the slot after T: must stay as it is
-  EXPECT_EQ(unifyArgs(List({Atom(kA), Atom(kB)}, Var(0)), 1, List({Atom(kA), Atom(kB), Atom(kC)})), 0u);
-  EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_UNSUPPORTED});
-  EXPECT_EQ(g_hooks.faults[0].first, "agent");
+// A variable with room holds a copy of the structure or list it is bound
+// to (Jason: [a,b|T] = [a,b,c] gives T = [c]); the cells after its room
+// are not touched.
+TEST_F(RuntimeUnify, VariableWithRoomHoldsACopyOfAList) {
+  vars[3] = cell(ASLC_INT, 0, 1, 99);  // the slot after T's room
+  EXPECT_EQ(unifyArgs(List({Atom(kA), Atom(kB)}, RoomVar(0, 3)), 1, List({Atom(kA), Atom(kB), Atom(kC)})), 1u);
+  // [c] is CONS(c, []): three cells.
+  EXPECT_EQ(vars[0].tag, ASLC_CONS);
+  EXPECT_EQ(vars[0].size, 3u);
+  EXPECT_EQ(vars[1].tag, ASLC_ATOM);
+  EXPECT_EQ(vars[1].value, kC);
+  EXPECT_EQ(vars[2].tag, ASLC_NIL);
+  EXPECT_EQ(vars[3].value, 99u);
+  EXPECT_EQ(trail.count, 1u);
+  EXPECT_TRUE(g_hooks.faults.empty());
+}
+
+// The analysis sizes the room; a larger value would overwrite the next
+// variable, so it stops the agent instead, with nothing written.
+TEST_F(RuntimeUnify, ValueLargerThanTheRoomFaultsTooLarge) {
+  vars[2] = cell(ASLC_INT, 0, 1, 99);
+  EXPECT_EQ(unify(RoomVar(0, 2), List({Atom(kC)})), 0u);  // [c] needs 3 cells
+  EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_TERM_TOO_LARGE});
   EXPECT_EQ(state->status, ASLC_FAULT);
   EXPECT_EQ(vars[0].tag, ASLC_FREE);
-  EXPECT_EQ(vars[1].tag, ASLC_INT);
-  EXPECT_EQ(vars[1].value, 99u);
+  EXPECT_EQ(vars[2].value, 99u);
   EXPECT_EQ(trail.count, 0u);
+}
+
+// A variable bound to a structure unifies with equal values only.
+TEST_F(RuntimeUnify, BoundStructureMatchesAsItsValue) {
+  EXPECT_EQ(unify(RoomVar(0, 2), Struct(kF, {Atom(kA)})), 1u);
+  EXPECT_EQ(unify(RoomVar(0, 2), Struct(kF, {Atom(kA)})), 1u);
+  EXPECT_EQ(unify(RoomVar(0, 2), Struct(kF, {Atom(kB)})), 0u);
+  EXPECT_EQ(unify(RoomVar(0, 2), Struct(kG, {Atom(kA)})), 0u);
+  EXPECT_EQ(unify(RoomVar(0, 2), Atom(kF)), 0u);
+  EXPECT_EQ(unify(RoomVar(0, 2), Struct(kF, {Free()})), 1u);  // an unbound argument matches anything
+  EXPECT_TRUE(g_hooks.faults.empty());
+}
+
+// Jason would share the unbound variable inside; a copy cannot, so it is a
+// clear fault rather than a silently different binding.
+TEST_F(RuntimeUnify, StructureWithAnUnboundVariableInsideFaultsUnsupported) {
+  EXPECT_EQ(unify(RoomVar(0, 3), Struct(kF, {Atom(kA), Free()})), 0u);
+  EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_UNSUPPORTED});
+  EXPECT_EQ(vars[0].tag, ASLC_FREE);
 }
 
 TEST_F(RuntimeUnify, IntegerAndEqualFloatUnify) {
@@ -638,6 +673,38 @@ TEST_F(RuntimeArith, UnifyWithASumBindsItsValue) {
   // And then X = 7 holds, X = 8 does not.
   EXPECT_EQ(holds(Op(ASLC_OP_UNIFY, Var(0), Int(7))), 1u);
   EXPECT_EQ(holds(Op(ASLC_OP_UNIFY, Var(0), Int(8))), 0u);
+}
+
+TEST_F(RuntimeArith, UnifyBindsVariablesOnBothSides) {
+  // f(A, b) = f(a, B): A = a, B = b.
+  EXPECT_EQ(holds(Op(ASLC_OP_UNIFY, Struct(kF, {Var(0), Atom(kB)}), Struct(kF, {Atom(kA), Var(1)}))), 1u);
+  EXPECT_EQ(vars[0].tag, ASLC_ATOM);
+  EXPECT_EQ(vars[0].value, kA);
+  EXPECT_EQ(vars[1].tag, ASLC_ATOM);
+  EXPECT_EQ(vars[1].value, kB);
+  // [H | T] = L with L bound to [a, b]: H = a, T = [b] (3 cells).
+  Cells l = List({Atom(kA), Atom(kB)});
+  std::copy(l.begin(), l.end(), vars + 10);
+  EXPECT_EQ(holds(Op(ASLC_OP_UNIFY, List({RoomVar(2, 1)}, RoomVar(3, 3)), RoomVar(10, 5))), 1u);
+  EXPECT_EQ(vars[2].value, kA);
+  EXPECT_EQ(vars[3].tag, ASLC_CONS);
+  EXPECT_EQ(vars[3].size, 3u);
+  EXPECT_EQ(vars[4].value, kB);
+  EXPECT_EQ(vars[5].tag, ASLC_NIL);
+  EXPECT_TRUE(g_hooks.faults.empty());
+}
+
+TEST_F(RuntimeArith, UnifyFailingHalfwayLeavesNothingBound) {
+  // f(A, b) = f(a, c): A would be a, but b = c fails: A stays unbound.
+  EXPECT_EQ(holds(Op(ASLC_OP_UNIFY, Struct(kF, {Var(0), Atom(kB)}), Struct(kF, {Atom(kA), Atom(kC)}))), 0u);
+  EXPECT_EQ(vars[0].tag, ASLC_FREE);
+  EXPECT_EQ(trail.count, 0u);
+}
+
+TEST_F(RuntimeArith, UnifyOfTwoUnboundVariablesFaultsUnsupported) {
+  // Jason makes X and Y one variable; a cell each cannot.
+  EXPECT_EQ(holds(Op(ASLC_OP_UNIFY, Var(0), Var(1))), 0u);
+  EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_UNSUPPORTED});
 }
 
 TEST_F(RuntimeArith, SlashOfIntegersIsAFloat) {

@@ -14,3 +14,8 @@ seen(1)[source(self)].
 seen(2).
 seen(Y) :- Y > 2.
 // expected-error@-1:1 {{a rule for the belief 'seen/1' is not compiled yet: a predicate is either rules or beliefs}}
+// A loop keeps one cell per variable and solution: 'P' can hold p(1, 2).
+pos(p(1, 2)).
++!loop <- for (pos(P)) { .print(P) }.
+// expected-warning@-1:1 {{this plan can never run: nothing posts '+!loop/0'}}
+// expected-error@-2:11 {{a 'for' loop whose variables can hold structures or lists is not compiled yet: a loop keeps one cell per variable and solution}}
