@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "analysis/Annotations.h"
 #include "frontend/AstWalk.h"
 
 namespace aslc::analysis {
@@ -124,6 +125,7 @@ std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations
   for (std::size_t i = 0; i < agent.plans.size(); ++i) {
     if (agent.plans[i].body) collectSites(*agent.plans[i].body, agent.plans[i], i, adds, replaces);
   }
+  std::map<Signature, unsigned> annotations = storedAnnotations(agent);
   std::map<Signature, std::set<std::string>> initial;  // distinct initial beliefs
   std::map<Signature, unsigned> initialCells;
   for (const Belief& b : agent.beliefs) {
@@ -199,6 +201,8 @@ std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations
       count = capacity->second.value;
       why = "declared capacity";
     }
+    // Stored after the arguments: the annotations the program writes.
+    if (auto a = annotations.find(sig); a != annotations.end()) bound.cellsEach += a->second;
     bound.count = count;
     bound.why = why;
     bounds.push_back(bound);

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "analysis/Annotations.h"
 #include "analysis/BeliefBounds.h"
 #include "analysis/Declarations.h"
 #include "analysis/Explorer.h"
@@ -417,6 +418,12 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
 
   b.beliefs = boundBeliefs(program, declarations, percepts, widths, sources, diags, b.complete);
   for (const BeliefBound& belief : b.beliefs) b.beliefsTotal += belief.count;
+  // A belief event of an annotated predicate carries the belief's cells.
+  for (const auto& [sig, cells] : storedAnnotations(program.agent())) {
+    for (const BeliefBound& belief : b.beliefs) {
+      if (belief.signature == sig) b.eventCells = std::max(b.eventCells, belief.cellsEach);
+    }
+  }
   // A frame also keeps the solutions of its plan's `for` loops, which the
   // belief bounds bound.
   for (const PlanCode& plan : code) {

@@ -1,5 +1,6 @@
 # Semantic analysis and static bounds of the plan library.
 aslc_library(aslc_analysis
+  Annotations.cpp
   BeliefBounds.cpp
   Bindings.cpp
   Bounds.cpp

@@ -4,6 +4,7 @@
 #include <set>
 #include <utility>
 
+#include "analysis/Annotations.h"
 #include "analysis/Bindings.h"
 #include "analysis/Rules.h"
 #include "frontend/AstWalk.h"
@@ -171,7 +172,8 @@ class Collector : public BindingVisitor {
 // Widths only grow and stop at kMaxTermCells, so the iteration ends.
 class Solver {
  public:
-  explicit Solver(TermWidths& widths) : widths_(widths) {}
+  Solver(TermWidths& widths, std::map<Signature, unsigned> annotations)
+      : widths_(widths), annotations_(std::move(annotations)) {}
 
   bool changed = false;
   std::map<const Term*, unsigned> tooLarge;  // terms that can exceed the limit, and the cells first seen
@@ -195,6 +197,13 @@ class Solver {
   }
 
   void run(const Use& u) {
+    // A belief's annotations, matched element by element: each element of a
+    // list of `cells` cells takes two fewer.
+    if (!u.writes && u.channel.first == Flow::Belief) {
+      auto stored = annotations_.find(u.channel.second);
+      unsigned list = stored != annotations_.end() ? stored->second : kImpliedAnnotationCells;
+      for (const TermPtr& a : u.literal->annotations) receive(*a, list - 2, u.plan, u.bound);
+    }
     for (std::size_t k = 0; k < u.literal->args.size(); ++k) {
       const Term& arg = *u.literal->args[k];
       if (u.writes) {
@@ -289,6 +298,7 @@ class Solver {
   }
 
   TermWidths& widths_;
+  std::map<Signature, unsigned> annotations_;  // storedAnnotations()
   std::map<Channel, std::vector<unsigned>> channels_;
 };
 
@@ -333,7 +343,7 @@ TermWidths computeTermWidths(const Program& program, const std::vector<Signature
   for (std::size_t i = 0; i < agent.plans.size(); ++i) collected.plan(i, ground);
   const std::vector<Use>& uses = collected.uses;
 
-  Solver solver(widths);
+  Solver solver(widths, storedAnnotations(agent));
   // Constants and percepts write once.
   auto writeConstants = [&](Flow flow, const Term& literal) {
     const auto* l = literal.as<Literal>();

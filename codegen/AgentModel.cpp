@@ -4,6 +4,7 @@
 #include <cstring>
 #include <set>
 
+#include "analysis/Annotations.h"
 #include "analysis/ForLoops.h"
 #include "analysis/Rules.h"
 #include "frontend/AstWalk.h"
@@ -66,6 +67,7 @@ class Lowerer {
     model_.ramBytes = bounds_.ramBytes;
     model_.solver = bounds_.solver;
     const Agent& agent = program_.agent();
+    annotated_ = analysis::storedAnnotations(agent);
     // Storage for every predicate the analysis sized, in its order.
     for (const analysis::BeliefBound& b : bounds_.beliefs) {
       if (b.count > 0) predicate(b.signature);
@@ -146,6 +148,10 @@ class Lowerer {
       }
     }
     p.percept = program_.percept(signature);
+    p.annotated = annotated_.contains(signature);
+    if (p.annotated && p.percept) {
+      unsupported({}, "annotations on the percept '" + signature.str() + "'", "a percept's beliefs come from the board");
+    }
     model_.predicates.push_back(p);
     if (p.percept) checkPercept(*p.percept);
     return id;
@@ -280,12 +286,77 @@ class Lowerer {
     return ref;
   }
 
-  // The arguments of an initial belief or goal: constants.
-  PatternRef groundArgs(const Term& literal, const char* what) {
+  // ------------------------------------------------------------ annotations
+
+  const AnnotationsModel& annotations() {
+    if (model_.annotations) return *model_.annotations;
+    AnnotationsModel a;
+    a.sourceAtom = atom("source");
+    auto implied = [&](const char* source) {
+      PatternRef ref{static_cast<std::uint32_t>(model_.pool.size()), 1};
+      model_.pool.push_back({kCons, 2, 4, 0});
+      model_.pool.push_back({kStruct, 1, 2, a.sourceAtom});
+      model_.pool.push_back({kAtom, 0, 1, atom(source)});
+      model_.pool.push_back({kNil, 0, 1, 0});
+      return ref;
+    };
+    a.self = implied("self");
+    a.percept = implied("percept");
+    model_.annotations = a;
+    return *model_.annotations;
+  }
+
+  // What a belief literal is used for: its annotations are matched as a
+  // subset (a query, a trigger), stored (a change), or removed (with
+  // source(self) when it names no source, as Jason adds it).
+  enum class BeliefUse { Query, Write, Remove };
+
+  // The literal's arguments, then its annotations as a list when the use
+  // needs them (the pattern has one term more than the arity).
+  PatternRef beliefArgs(const Literal& l, const Variables* vars, BeliefUse use) {
+    auto sig = signatureOf(l);
+    bool stored = sig && annotated_.contains(*sig);
+    bool list = use == BeliefUse::Query ? !l.annotations.empty() : stored || !l.annotations.empty();
+    if (!list) return pattern(l.args, vars);
+    if (use == BeliefUse::Write) {
+      bool ground = true;
+      for (const TermPtr& a : l.annotations) {
+        ground = ground && analysis::groundIn(*a, {});
+      }
+      if (!ground) {
+        unsupported(l.range, "an annotation with variables in a belief change",
+                    "the annotations a belief can hold are counted from the program's text");
+      }
+    }
+    std::uint32_t source = annotations().sourceAtom;
+    PatternRef ref = pattern(l.args, vars);
+    std::vector<std::size_t> conses;
+    auto element = [&]() {
+      conses.push_back(model_.pool.size());
+      model_.pool.push_back({});
+    };
+    for (const TermPtr& a : l.annotations) {
+      element();
+      encode(*a, vars, model_.pool);
+    }
+    if (use == BeliefUse::Remove && !analysis::namesSource(l)) {
+      element();
+      model_.pool.push_back({kStruct, 1, 2, source});
+      model_.pool.push_back({kAtom, 0, 1, atom("self")});
+    }
+    model_.pool.push_back({kNil, 0, 1, 0});
+    for (std::size_t c : conses) model_.pool[c] = {kCons, 2, static_cast<std::uint16_t>(model_.pool.size() - c), 0};
+    ref.count++;
+    return ref;
+  }
+
+  // The arguments of an initial belief or goal: constants (and a belief's
+  // annotations when its predicate stores them).
+  PatternRef groundArgs(const Term& literal, const char* what, bool annotated = false) {
     const auto* l = literal.as<Literal>();
     if (!l) return {};
-    if (l->hasAnnotations) unsupported(literal.range, "an annotated belief", "annotations are not compiled yet");
-    PatternRef ref = pattern(l->args, nullptr);
+    if (l->hasAnnotations && !annotated) unsupported(literal.range, std::string(what) + " with annotations", "only beliefs carry annotations");
+    PatternRef ref = annotated ? beliefArgs(*l, nullptr, BeliefUse::Write) : pattern(l->args, nullptr);
     for (std::size_t k = ref.offset; k < model_.pool.size(); ++k) {
       std::uint8_t tag = model_.pool[k].tag;
       if (tag == kVar || tag == kAnon || tag == kOp) {
@@ -301,7 +372,7 @@ class Lowerer {
     if (!sig) return;
     InitialModel initial;
     initial.id = predicate(*sig);
-    initial.args = groundArgs(*b.literal, "an initial belief");
+    initial.args = groundArgs(*b.literal, "an initial belief", model_.predicates[initial.id].annotated);
     model_.initialBeliefs.push_back(initial);
   }
 
@@ -330,13 +401,13 @@ class Lowerer {
         q->kind = l->functorKind == FunctorKind::True ? Query::Kind::True : Query::Kind::False;
         return q;
       }
-      if (l->hasAnnotations) unsupported(term.range, "an annotated belief query", "annotations are not compiled yet");
       auto sig = signatureOf(*l);
       if (!sig) {
         unsupported(term.range, "this condition", "a query needs a known predicate");
         return q;
       }
       if (rules_.contains(*sig)) {
+        if (l->hasAnnotations) unsupported(term.range, "an annotated rule query", "only beliefs carry annotations");
         q->kind = Query::Kind::Rule;
         q->pattern = {static_cast<std::uint32_t>(model_.pool.size()), 1};
         encodeGoal(term, vars, model_.pool);
@@ -344,7 +415,7 @@ class Lowerer {
       }
       q->kind = Query::Kind::Belief;
       q->predicate = predicate(*sig);
-      q->pattern = pattern(l->args, &vars);
+      q->pattern = beliefArgs(*l, &vars, BeliefUse::Query);
       return q;
     }
     unsupported(term.range, "this condition", "a condition is a belief, a relation, or a combination with & | not");
@@ -456,8 +527,10 @@ class Lowerer {
     for (const analysis::ForLoop& loop : loops_) m.loopCells += loop.cells();
     if (!kindOf(key)) unsupported(plan.trigger.range, "this trigger", "the profile check rejects it");
     if (const auto* l = plan.trigger.literal->as<Literal>()) {
-      if (l->hasAnnotations) unsupported(plan.trigger.range, "an annotated trigger", "annotations are not compiled yet");
-      m.triggerArgs = pattern(l->args, &vars);
+      bool belief = key.type == TriggerType::Belief;
+      if (l->hasAnnotations && !belief) unsupported(plan.trigger.range, "an annotated goal trigger", "only beliefs carry annotations");
+      m.triggerArgs = belief ? beliefArgs(*l, &vars, BeliefUse::Query) : pattern(l->args, &vars);
+      if (belief && !l->annotations.empty()) m.annotatedPredicate = predicate(key.signature);
     }
     if (plan.context) m.context = query(*plan.context, vars);
 
@@ -486,9 +559,8 @@ class Lowerer {
     const Formula& f = *step.formula;
     const auto* literal = f.term ? f.term->as<Literal>() : nullptr;
     auto beliefTarget = [&]() {
-      if (literal && literal->hasAnnotations) unsupported(f.range, "an annotated belief", "annotations are not compiled yet");
       s.id = predicate(step.event->signature);
-      s.args = pattern(literal->args, &vars);
+      s.args = beliefArgs(*literal, &vars, step.kind == StepKind::RemoveBelief ? BeliefUse::Remove : BeliefUse::Write);
       changedByBody_.insert(step.event->signature);
     };
     switch (step.kind) {
@@ -620,6 +692,7 @@ class Lowerer {
   std::map<Signature, std::uint32_t> rules_;  // rule predicates: their index in model_.rules
   std::map<std::string, std::uint32_t> firstUse_;  // the plan's variables: where each first occurs
   std::vector<analysis::ForLoop> loops_;           // the plan's `for` loops
+  std::map<Signature, unsigned> annotated_;        // predicates whose beliefs store annotations
   std::set<Signature> changedByBody_;              // predicates a plan body adds or removes
 };
 

@@ -50,6 +50,14 @@ struct PredicateModel {
   std::uint16_t addTrigger = kNone, removeTrigger = kNone;
   std::uint32_t nameAtom = 0;
   const InterfaceDecl* percept = nullptr;  // polled in the belief update
+  bool annotated = false;  // its beliefs store annotations after their arguments
+};
+
+// A program with annotations has the implied lists [source(self)] and
+// [source(percept)] in its pool, and the atom `source`.
+struct AnnotationsModel {
+  PatternRef self, percept;
+  std::uint32_t sourceAtom = 0;
 };
 
 struct TriggerModel {
@@ -115,7 +123,8 @@ struct StepModel {
 
 struct PlanModel {
   std::uint16_t trigger = 0;
-  PatternRef triggerArgs;
+  PatternRef triggerArgs;  // one more than the arity: the trigger's annotations
+  std::optional<std::uint32_t> annotatedPredicate;  // with them, its predicate
   std::unique_ptr<Query> context;  // null: none
   unsigned variables = 0;
   unsigned loopCells = 0;  // after the variables: the `for` loops' solutions
@@ -138,6 +147,7 @@ struct AgentModel {
   std::vector<InitialModel> initialBeliefs;  // source order
   std::vector<InitialModel> initialGoals;
   std::vector<RuleModel> rules;
+  std::optional<AnnotationsModel> annotations;
   std::vector<ClauseModel> clauses;
   // The arguments of the `!g` and `?g` formulas a finished goal is unified
   // with (the runtime's sites: a waiting frame names one).

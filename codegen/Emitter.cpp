@@ -119,6 +119,7 @@ class Emitter {
     rtStep_ = declare("aslc_rt_step", i32_, {ptr_});
     rtStats_ = declare("aslc_rt_stats", v, {ptr_, ptr_});
     rtUnifyArgs_ = declare("aslc_rt_unify_args", i32_, {ptr_, ptr_, i32_, ptr_, ptr_, ptr_});
+    rtUnifyEvent_ = declare("aslc_rt_unify_event", i32_, {ptr_, i32_, ptr_, i32_, ptr_, ptr_, ptr_});
     rtUndo_ = declare("aslc_rt_undo", v, {ptr_, ptr_, i32_});
     rtTest_ = declare("aslc_rt_test", i32_, {ptr_, ptr_, ptr_, ptr_});
     rtArgInt_ = declare("aslc_rt_arg_int", i32_, {ptr_, ptr_, ptr_, ptr_});
@@ -381,8 +382,12 @@ class Emitter {
         clearVars(vars);
         b_.CreateStore(u32(0), trailCount(s));
         if (plan.triggerArgs.count) {
-          Value* ok = b_.CreateCall(rtUnifyArgs_, {program, patternPtr(plan.triggerArgs), u32(plan.triggerArgs.count),
-                                                   args, vars, s.trail});
+          // A trigger's annotations are a subset of the event's.
+          Value* ok = plan.annotatedPredicate
+                          ? b_.CreateCall(rtUnifyEvent_, {program, u32(*plan.annotatedPredicate), patternPtr(plan.triggerArgs),
+                                                          u32(plan.triggerArgs.count), args, vars, s.trail})
+                          : b_.CreateCall(rtUnifyArgs_, {program, patternPtr(plan.triggerArgs), u32(plan.triggerArgs.count),
+                                                         args, vars, s.trail});
           b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), goal.entry, next);
         } else {
           b_.CreateBr(goal.entry);
@@ -677,7 +682,8 @@ class Emitter {
       bool negated = !p.signature.name.empty() && p.signature.name[0] == '~';
       predicates.push_back(ConstantStruct::get(
           predicateTy, {u16(p.signature.arity), u16(p.cells), u16(p.capacity), u16(p.nameAtom), u16(p.addTrigger),
-                        u16(p.removeTrigger), u16(negated), u16(0), orNull(beliefStores_[k])}));
+                        u16(p.removeTrigger), u16(negated), u16((p.annotated ? 1 : 0) | (p.percept ? 2 : 0)),
+                        orNull(beliefStores_[k])}));
     }
     std::vector<Constant*> triggers;
     for (const TriggerModel& t : m_.triggers) {
@@ -718,12 +724,20 @@ class Emitter {
         stringArray("atoms", m_.atoms), stringArray("strings", m_.strings),
         pool_, array("rules", ruleTy, rules), array("clauses", clauseTy, clauses), orNull(solver_),
         u32(m_.solver.cells), u32(m_.solver.nodes), u32(m_.solver.choices),
-        array("sites", siteTy, sites), u32(m_.sites.size()),
+        array("sites", siteTy, sites), u32(m_.sites.size()), annotations(),
     };
     std::vector<Type*> types;
     for (Constant* f : fields) types.push_back(f->getType());
     auto* programTy = StructType::create(c_, types, "aslc_program");
     program_ = constant("program", ConstantStruct::get(programTy, fields));
+  }
+
+  // The implied annotation lists and the atom `source` (rt.h, aslc_annotations).
+  Constant* annotations() {
+    if (!m_.annotations) return ConstantPointerNull::get(ptr_);
+    auto* type = StructType::create(c_, {ptr_, ptr_, i32_}, "aslc_annotations");
+    return constant("annotations", ConstantStruct::get(type, {patternPtr(m_.annotations->self), patternPtr(m_.annotations->percept),
+                                                              u32(m_.annotations->sourceAtom)}));
   }
 
   void emitExports() {
@@ -758,7 +772,7 @@ class Emitter {
   Value* sitePtr_ = nullptr;  // in run(): the frame's site field
   GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr;
   std::vector<GlobalVariable*> beliefStores_;
-  Function *rtInit_, *rtStep_, *rtStats_, *rtUnifyArgs_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,
+  Function *rtInit_, *rtStep_, *rtStats_, *rtUnifyArgs_, *rtUnifyEvent_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,
       *rtPrint_, *rtBeliefMatch_, *rtAdd_, *rtRemove_, *rtReplace_, *rtPercept_, *rtPostGoal_,
       *rtPostGoal0_, *rtPerceptFlip_, *rtFault_, *rtSolverReset_, *rtSolverMark_, *rtSolverCut_, *rtRuleFirst_, *rtRuleNext_;
 };

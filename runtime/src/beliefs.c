@@ -77,13 +77,16 @@ static bool remove_posting(const aslc_program *p, const aslc_predicate *d, uint3
 
 uint32_t aslc_rt_belief_count(const aslc_program *p, uint32_t predicate) { return held(&p->predicates[predicate]); }
 
-uint32_t aslc_rt_belief_match(const aslc_program *p, uint32_t predicate, uint32_t index, const aslc_cell *args,
-                          uint32_t count, aslc_cell *vars, aslc_trail *trail) {
-  const aslc_predicate *d = &p->predicates[predicate];
-  const aslc_cell *value = slot(d, index);
+/* Unifies a belief's (or a belief event's) arguments with `count` patterns:
+ * its arity, or one more, the annotations it must have (a subset of its own). */
+static bool match(const aslc_program *p, const aslc_predicate *d, const aslc_cell *args, uint32_t count,
+                  const aslc_cell *value, aslc_cell *vars, aslc_trail *trail) {
+  const aslc_cell *belief = value;
   uint32_t mark = trail->count;
   for (uint32_t k = 0; k < count; ++k) {
-    if (!aslc_rt_unify(p, args, value, vars, trail)) {
+    bool ok = k < d->arity ? aslc_rt_unify(p, args, value, vars, trail)
+                           : aslc_rt_annotations_subset(p, args, aslc_rt_annotations_of(p, d, belief), vars, trail);
+    if (!ok) {
       aslc_rt_undo(vars, trail, mark);
       return false;
     }
@@ -91,6 +94,17 @@ uint32_t aslc_rt_belief_match(const aslc_program *p, uint32_t predicate, uint32_
     value += value->size;
   }
   return true;
+}
+
+uint32_t aslc_rt_belief_match(const aslc_program *p, uint32_t predicate, uint32_t index, const aslc_cell *args,
+                          uint32_t count, aslc_cell *vars, aslc_trail *trail) {
+  const aslc_predicate *d = &p->predicates[predicate];
+  return match(p, d, args, count, slot(d, index), vars, trail);
+}
+
+uint32_t aslc_rt_unify_event(const aslc_program *p, uint32_t predicate, const aslc_cell *patterns, uint32_t count,
+                             const aslc_cell *values, aslc_cell *vars, aslc_trail *trail) {
+  return match(p, &p->predicates[predicate], patterns, count, values, vars, trail);
 }
 
 /* Adds a built belief unless it is held; the outcome for the intention. */
@@ -109,13 +123,20 @@ static bool build(const aslc_program *p, const aslc_predicate *d, const aslc_cel
   return false;
 }
 
+static uint32_t add_annotated(const aslc_program *p, const aslc_predicate *d, const aslc_cell *args, uint32_t count,
+                              aslc_cell *vars, uint32_t intention);
+
 uint32_t aslc_rt_add_belief(const aslc_program *p, uint32_t predicate, const aslc_cell *args, uint32_t count,
                             aslc_cell *vars, uint32_t intention) {
   const aslc_predicate *d = &p->predicates[predicate];
+  if (d->flags & ASLC_PREDICATE_ANNOTATED) return add_annotated(p, d, args, count, vars, intention);
   aslc_cell built[ASLC_SCRATCH_CELLS];
   if (!build(p, d, args, count, vars, built)) return ASLC_STOP;
   return add_built(p, d, built, intention);
 }
+
+static uint32_t remove_annotations(const aslc_program *p, const aslc_predicate *d, uint32_t index,
+                                   const aslc_cell *args, aslc_cell *vars, uint32_t owner);
 
 uint32_t aslc_rt_remove_belief(const aslc_program *p, uint32_t predicate, const aslc_cell *args, uint32_t count,
                                aslc_cell *vars, uint32_t intention) {
@@ -124,6 +145,8 @@ uint32_t aslc_rt_remove_belief(const aslc_program *p, uint32_t predicate, const 
   trail.count = 0;
   for (uint32_t i = 0; i < held(d); ++i) {
     if (!aslc_rt_belief_match(p, predicate, i, args, count, vars, &trail)) continue;
+    /* Annotated: what the formula names goes; the belief with its last source. */
+    if (d->flags & ASLC_PREDICATE_ANNOTATED) return remove_annotations(p, d, i, args, vars, intention);
     return remove_posting(p, d, i, intention) ? ASLC_SUSPEND : ASLC_STOP;
   }
   return ASLC_CONTINUE; /* removing an absent belief is no error */
@@ -132,6 +155,22 @@ uint32_t aslc_rt_remove_belief(const aslc_program *p, uint32_t predicate, const 
 uint32_t aslc_rt_replace_belief(const aslc_program *p, uint32_t predicate, const aslc_cell *args, uint32_t count,
                                 aslc_cell *vars, uint32_t intention) {
   const aslc_predicate *d = &p->predicates[predicate];
+  if (d->flags & ASLC_PREDICATE_ANNOTATED) {
+    /* -+b(..)[..] is -b(_, ..)[source(self)], then +b(..)[..]. */
+    aslc_trail trail;
+    trail.count = 0;
+    aslc_cell any[ASLC_SCRATCH_CELLS];
+    const aslc_cell *self = p->annotations->self;
+    aslc_cell anon = {ASLC_ANON, 0, 1, 0};
+    for (uint32_t k = 0; k < d->arity; ++k) any[k] = anon;
+    __builtin_memcpy(any + d->arity, self, self->size * sizeof *self);
+    for (uint32_t i = 0; i < held(d); ++i) {
+      if (!match(p, d, any, d->arity + 1u, slot(d, i), vars, &trail)) continue;
+      if (remove_annotations(p, d, i, any, vars, ASLC_NONE) == ASLC_STOP) return ASLC_STOP;
+      break;
+    }
+    return add_annotated(p, d, args, count, vars, intention);
+  }
   aslc_cell built[ASLC_SCRATCH_CELLS];
   if (!build(p, d, args, count, vars, built)) return ASLC_STOP;
   /* The removal half is an external event, as in Jason. */
@@ -169,7 +208,91 @@ void aslc_rt_add_initial_beliefs(const aslc_program *p) {
   for (uint32_t k = p->initial_belief_count; k-- > 0;) {
     const aslc_initial *b = &p->initial_beliefs[k];
     const aslc_predicate *d = &p->predicates[b->id];
+    if (d->flags & ASLC_PREDICATE_ANNOTATED) { /* sorted, with its source, merged with a twin */
+      if (add_annotated(p, d, b->args, b->arg_count, 0, ASLC_NONE) == ASLC_STOP) return;
+      continue;
+    }
     if (holds(d, b->args)) continue; /* stated twice: one belief, one event */
     if (!insert_front(p, d, b->args) || !post_change(p, d, d->add_trigger, b->args, ASLC_NONE)) return;
   }
+}
+
+/* ------------------------------------------------------------- annotated predicates */
+
+/* Where the annotation list of a belief (or built arguments) starts. */
+static aslc_cell *annotations_in(const aslc_predicate *d, aslc_cell *belief) {
+  for (uint32_t k = 0; k < d->arity; ++k) belief += belief->size;
+  return belief;
+}
+
+/* +b(..)[..]: the arguments and annotations built, `source(self)` added
+ * when they name no source; a belief already held takes the annotations it
+ * lacks, and the event carries just those (Jason's importAnnots). */
+static uint32_t add_annotated(const aslc_program *p, const aslc_predicate *d, const aslc_cell *args, uint32_t count,
+                              aslc_cell *vars, uint32_t intention) {
+  aslc_cell built[ASLC_SCRATCH_CELLS];
+  if (!build(p, d, args, count, vars, built)) return ASLC_STOP;
+  aslc_cell *named = annotations_in(d, built);
+  uint32_t head = (uint32_t)(named - built); /* the arguments' cells */
+  aslc_cell additions[ASLC_SCRATCH_CELLS];
+  __builtin_memcpy(additions, named, named->size * sizeof *named);
+  if (!aslc_rt_annotations_sourced(p, additions)) {
+    aslc_cell empty = {ASLC_NIL, 0, 1, 0}, unused[ASLC_SCRATCH_CELLS];
+    aslc_cell list[ASLC_SCRATCH_CELLS];
+    list[0] = empty;
+    /* additions := additions + [source(self)], sorted */
+    if (aslc_rt_annotations_merge(p, list, ASLC_SCRATCH_CELLS, additions, unused, ASLC_SCRATCH_CELLS) < 0 ||
+        aslc_rt_annotations_merge(p, list, ASLC_SCRATCH_CELLS, p->annotations->self, unused, ASLC_SCRATCH_CELLS) < 0) {
+      aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
+      return ASLC_STOP;
+    }
+    __builtin_memcpy(additions, list, list[0].size * sizeof *list);
+  }
+  aslc_cell event[ASLC_SCRATCH_CELLS];
+  __builtin_memcpy(event, built, head * sizeof *built);
+  for (uint32_t i = 0; i < held(d); ++i) {
+    aslc_cell *belief = slot(d, i);
+    if (!same_args(d, belief, built)) continue;
+    aslc_cell *list = annotations_in(d, belief);
+    int32_t merged = aslc_rt_annotations_merge(p, list, d->cells - (uint32_t)(list - belief), additions, event + head,
+                                               ASLC_SCRATCH_CELLS - head);
+    if (merged < 0) {
+      aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
+      return ASLC_STOP;
+    }
+    if (merged == 0) return ASLC_CONTINUE; /* nothing new, no event */
+    return post_change(p, d, d->add_trigger, event, intention) ? ASLC_SUSPEND : ASLC_STOP;
+  }
+  /* A new belief: its annotations sorted. */
+  aslc_cell empty = {ASLC_NIL, 0, 1, 0};
+  named[0] = empty;
+  if (aslc_rt_annotations_merge(p, named, d->cells - head, additions, event + head, ASLC_SCRATCH_CELLS - head) < 0) {
+    aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
+    return ASLC_STOP;
+  }
+  if (!insert_front(p, d, built)) return ASLC_STOP;
+  return post_change(p, d, d->add_trigger, built, intention) ? ASLC_SUSPEND : ASLC_STOP;
+}
+
+/* -b(..)[..] matched belief `index`: the annotations the formula names
+ * (`source(self)` among them unless it names a source) leave the belief;
+ * without a source left the belief goes. The event carries the formula's
+ * annotations, as Jason's does. */
+static uint32_t remove_annotations(const aslc_program *p, const aslc_predicate *d, uint32_t index,
+                                   const aslc_cell *args, aslc_cell *vars, uint32_t owner) {
+  aslc_cell named[ASLC_SCRATCH_CELLS];
+  const aslc_cell *pattern = args;
+  for (uint32_t k = 0; k < d->arity; ++k) pattern += pattern->size;
+  if (aslc_rt_build(p, pattern, vars, named, ASLC_SCRATCH_CELLS) < 0) {
+    aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
+    return ASLC_STOP;
+  }
+  aslc_cell *belief = slot(d, index);
+  aslc_cell *list = annotations_in(d, belief);
+  aslc_cell event[ASLC_SCRATCH_CELLS];
+  uint32_t head = (uint32_t)(list - belief);
+  __builtin_memcpy(event, belief, head * sizeof *belief);
+  __builtin_memcpy(event + head, named, named->size * sizeof *named);
+  if (!aslc_rt_annotations_remove(p, list, named)) remove_at(p, d, index);
+  return post_change(p, d, d->remove_trigger, event, owner) ? ASLC_SUSPEND : ASLC_STOP;
 }

@@ -26,6 +26,21 @@ int32_t aslc_rt_build_args(const aslc_program *p, const aslc_cell *args, uint32_
 /* One relation or `=` (no connectives), evaluated now (terms.c). */
 bool aslc_rt_relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars, aslc_trail *trail);
 
+/* Annotations (annotations.c). The list of a stored belief (or belief
+ * event), or the implied one of a predicate that stores none. */
+const aslc_cell *aslc_rt_annotations_of(const aslc_program *p, const aslc_predicate *d, const aslc_cell *belief);
+/* Each annotation of `pattern` (a list) unifies with one of `list`. */
+bool aslc_rt_annotations_subset(const aslc_program *p, const aslc_cell *pattern, const aslc_cell *list, aslc_cell *vars,
+                                aslc_trail *trail);
+/* Adds to `list` (in place, `room` cells) the annotations of `additions` it
+ * lacks, in Jason's order, and writes those to `added`: 1 if some were
+ * new, 0 if none, -1 if the result would not fit. */
+int32_t aslc_rt_annotations_merge(const aslc_program *p, aslc_cell *list, uint32_t room, const aslc_cell *additions,
+                                  aslc_cell *added, uint32_t added_room);
+/* Removes from `list` those of `removals`; whether a source(..) is left. */
+bool aslc_rt_annotations_remove(const aslc_program *p, aslc_cell *list, const aslc_cell *removals);
+bool aslc_rt_annotations_sourced(const aslc_program *p, const aslc_cell *list);
+
 /* Adds the initial beliefs and posts their events (beliefs.c). */
 void aslc_rt_add_initial_beliefs(const aslc_program *p);
 

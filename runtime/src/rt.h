@@ -117,9 +117,23 @@ typedef struct aslc_predicate {
   uint16_t capacity; /* beliefs held at most */
   uint16_t name;     /* atom */
   uint16_t add_trigger, remove_trigger; /* ASLC_NONE: no plan is relevant and no plan body makes the change */
-  uint16_t negated, pad;
+  uint16_t negated;
+  uint16_t flags;    /* ASLC_PREDICATE_* */
   uint32_t *store;   /* the count, then `capacity` beliefs of `cells` cells */
 } aslc_predicate;
+
+/* Its beliefs store their annotations (a list after the arguments, sources
+ * included); without this flag each belief has one source, implied: */
+#define ASLC_PREDICATE_ANNOTATED 1u
+/* ... source(percept); otherwise source(self). */
+#define ASLC_PREDICATE_PERCEPT 2u
+
+/* What annotations need, in a program that has any (else p->annotations is null). */
+typedef struct aslc_annotations {
+  const aslc_cell *self;    /* [source(self)] */
+  const aslc_cell *percept; /* [source(percept)] */
+  uint32_t source;          /* the atom source */
+} aslc_annotations;
 
 typedef struct aslc_plan {
   uint16_t length;  /* steps */
@@ -203,6 +217,7 @@ struct aslc_program {
   uint32_t solver_cells, solver_nodes, solver_choices;
   const aslc_site *sites; /* none when no goal binds its caller's variables */
   uint32_t site_count;
+  const aslc_annotations *annotations;
 };
 
 /* ------------------------------------------------------------- primitives */
@@ -234,9 +249,13 @@ void aslc_rt_print(const aslc_program *p, const aslc_cell *args, uint32_t count,
 
 /* Beliefs. */
 uint32_t aslc_rt_belief_count(const aslc_program *p, uint32_t predicate);
-/* Unifies belief `index` of `predicate` with the `count` argument patterns. */
+/* Unifies belief `index` of `predicate` with the `count` argument patterns
+ * (one more than its arity: the last is a list of annotations it must have). */
 uint32_t aslc_rt_belief_match(const aslc_program *p, uint32_t predicate, uint32_t index, const aslc_cell *args,
                               uint32_t count, aslc_cell *vars, aslc_trail *trail);
+/* The same for a belief event and a plan's trigger. */
+uint32_t aslc_rt_unify_event(const aslc_program *p, uint32_t predicate, const aslc_cell *patterns, uint32_t count,
+                             const aslc_cell *values, aslc_cell *vars, aslc_trail *trail);
 /* Body formulas: return an aslc_outcome (CONTINUE or SUSPEND, or STOP on a fault). */
 uint32_t aslc_rt_add_belief(const aslc_program *p, uint32_t predicate, const aslc_cell *args, uint32_t count,
                             aslc_cell *vars, uint32_t intention);

@@ -162,8 +162,9 @@ float floatOf(const aslc_cell& c) {
 }
 
 // The atom and string tables of every test program.
-enum : uint32_t { kA, kB, kC, kF, kG, kH, kK, kHello, kNegB, kX, kP, kQ, kAtomCount };
-const char* const kAtoms[] = {"a", "b", "c", "f", "g", "h", "k", "hello", "~b", "x", "p", "q"};
+enum : uint32_t { kA, kB, kC, kF, kG, kH, kK, kHello, kNegB, kX, kP, kQ, kSource, kSelf, kPercept, kVisited, kT, kAlice, kAtomCount };
+const char* const kAtoms[] = {"a", "b", "c", "f", "g", "h", "k", "hello", "~b", "x", "p", "q",
+                              "source", "self", "percept", "visited", "t", "alice"};
 static_assert(sizeof kAtoms / sizeof kAtoms[0] == kAtomCount);
 
 enum : uint32_t { kStrA, kStrB, kStrHi, kStrEmpty, kStrLong, kStringCount };
@@ -2154,3 +2155,130 @@ TEST_F(RuntimeRules, AnswerThatAliasesTwoVariablesFaultsUnsupported) {
 }
 
 }  // namespace
+
+// ==================================================================== annotations
+
+// Jason's annotations on beliefs (runtime/src/annotations.c): b/1 stores
+// them after its argument, p/1 (a percept) stores none: its only source,
+// source(percept), is implied.
+class RuntimeAnnotations : public Runtime {
+ protected:
+  uint32_t b = 0, p = 0;
+  Cells self = List({Struct(kSource, {Atom(kSelf)})});
+  Cells perceptList = List({Struct(kSource, {Atom(kPercept)})});
+  aslc_annotations table{};
+
+  void SetUp() override {
+    Runtime::SetUp();
+    eventCapacity = 8;
+    eventCells = 14;
+    b = predicate(kB, 1, 14, 2);
+    predicates[b].flags = ASLC_PREDICATE_ANNOTATED;
+    p = predicate(kP, 1, 1, 1);
+    predicates[p].flags = ASLC_PREDICATE_PERCEPT;
+    build();
+    table = aslc_annotations{self.data(), perceptList.data(), kSource};
+    prog.annotations = &table;
+    aslc_rt_init(&prog);
+  }
+
+  // +b(n)[annotations] / -b(n)[annotations] in a plan body.
+  uint32_t add(int32_t n, std::vector<Cells> annotations) {
+    Cells args = Seq({Int(n), List(std::move(annotations))});
+    return aslc_rt_add_belief(&prog, b, args.data(), 2, vars, 0);
+  }
+  uint32_t remove(int32_t n, std::vector<Cells> annotations) {
+    Cells args = Seq({Int(n), List(std::move(annotations))});
+    return aslc_rt_remove_belief(&prog, b, args.data(), 2, vars, 0);
+  }
+  // The held belief's annotations, as cells (after its one-cell argument).
+  Cells annotationsOf(uint32_t index) const {
+    const aslc_cell* list = belief(b, index) + 1;
+    return Cells(list, list + list->size);
+  }
+  Cells eventAnnotations(uint32_t k) const {
+    const aslc_cell* list = queued(k)->args + 1;
+    return Cells(list, list + list->size);
+  }
+  static bool same(const Cells& a, const Cells& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      if (a[k].tag != b[k].tag || a[k].arity != b[k].arity || a[k].size != b[k].size || a[k].value != b[k].value) return false;
+    }
+    return true;
+  }
+};
+
+TEST_F(RuntimeAnnotations, AddedBeliefGetsSourceSelfInJasonsOrder) {
+  // +b(1)[visited]: Jason adds source(self); an atom sorts before a
+  // structure of one argument.
+  EXPECT_EQ(add(1, {Atom(kVisited)}), uint32_t{ASLC_SUSPEND});
+  ASSERT_EQ(held(b), 1u);
+  EXPECT_EQ(belief(b, 0)->value, 1u);
+  EXPECT_TRUE(same(annotationsOf(0), List({Atom(kVisited), Struct(kSource, {Atom(kSelf)})})));
+  ASSERT_EQ(state->event_count, 1u);
+  EXPECT_TRUE(same(eventAnnotations(0), annotationsOf(0)));
+}
+
+TEST_F(RuntimeAnnotations, HeldBeliefTakesTheAnnotationsItLacksAndTheEventCarriesJustThose) {
+  add(1, {Atom(kVisited)});
+  // +b(1)[t(2)]: source(self) is held already, t(2) is new; "source" sorts
+  // before "t" among structures of one argument.
+  EXPECT_EQ(add(1, {Struct(kT, {Int(2)})}), uint32_t{ASLC_SUSPEND});
+  ASSERT_EQ(held(b), 1u);
+  EXPECT_TRUE(same(annotationsOf(0),
+                   List({Atom(kVisited), Struct(kSource, {Atom(kSelf)}), Struct(kT, {Int(2)})})));
+  ASSERT_EQ(state->event_count, 2u);
+  EXPECT_TRUE(same(eventAnnotations(1), List({Struct(kT, {Int(2)})})));
+  // Nothing new: no change, no event.
+  EXPECT_EQ(add(1, {Atom(kVisited)}), uint32_t{ASLC_CONTINUE});
+  EXPECT_EQ(state->event_count, 2u);
+}
+
+TEST_F(RuntimeAnnotations, QueryAnnotationsAreASubset) {
+  add(1, {Atom(kVisited)});
+  // b(X)[source(S)]: X = 1, S = self.
+  Cells q = Seq({Var(0), List({Struct(kSource, {Var(1)})})});
+  EXPECT_EQ(aslc_rt_belief_match(&prog, b, 0, q.data(), 2, vars, &trail), 1u);
+  EXPECT_EQ(vars[0].value, 1u);
+  EXPECT_EQ(vars[1].tag, ASLC_ATOM);
+  EXPECT_EQ(vars[1].value, kSelf);
+  aslc_rt_undo(vars, &trail, 0);
+  // b(1)[alice] is no subset; b(1) alone matches whatever it carries.
+  EXPECT_EQ(aslc_rt_belief_match(&prog, b, 0, Seq({Int(1), List({Atom(kAlice)})}).data(), 2, vars, &trail), 0u);
+  EXPECT_EQ(aslc_rt_belief_match(&prog, b, 0, Int(1).data(), 1, vars, &trail), 1u);
+  EXPECT_EQ(trail.count, 0u);
+}
+
+TEST_F(RuntimeAnnotations, PerceptHasSourcePerceptImplied) {
+  aslc_rt_percept(&prog, p, 1, Int(5).data());
+  Cells q = Seq({Var(0), List({Struct(kSource, {Var(1)})})});
+  EXPECT_EQ(aslc_rt_belief_match(&prog, p, 0, q.data(), 2, vars, &trail), 1u);
+  EXPECT_EQ(vars[1].value, kPercept);
+  aslc_rt_undo(vars, &trail, 0);
+  EXPECT_EQ(aslc_rt_belief_match(&prog, p, 0, Seq({Var(0), self}).data(), 2, vars, &trail), 0u);
+}
+
+TEST_F(RuntimeAnnotations, RemovalTakesTheNamedAnnotationsAndTheBeliefGoesWithItsLastSource) {
+  add(1, {Atom(kVisited), Struct(kT, {Int(2)})});
+  // -b(1)[visited] is -b(1)[visited, source(self)] (code generation adds
+  // the source): t(2) is left, no source: the belief goes.
+  EXPECT_EQ(remove(1, {Atom(kVisited), Struct(kSource, {Atom(kSelf)})}), uint32_t{ASLC_SUSPEND});
+  EXPECT_EQ(held(b), 0u);
+  ASSERT_EQ(state->event_count, 2u);
+  EXPECT_TRUE(same(eventAnnotations(1), List({Atom(kVisited), Struct(kSource, {Atom(kSelf)})})));
+}
+
+TEST_F(RuntimeAnnotations, BeliefFromAnotherSourceStays) {
+  // +b(2)[source(alice)] names a source: no source(self) is added.
+  add(2, {Struct(kSource, {Atom(kAlice)})});
+  EXPECT_TRUE(same(annotationsOf(0), List({Struct(kSource, {Atom(kAlice)})})));
+  // -b(2)[source(self)]: not a subset, nothing changes.
+  EXPECT_EQ(remove(2, {Struct(kSource, {Atom(kSelf)})}), uint32_t{ASLC_CONTINUE});
+  EXPECT_EQ(held(b), 1u);
+  // Adding source(self) too, then removing it, leaves source(alice): the belief stays.
+  add(2, {Struct(kSource, {Atom(kSelf)})});
+  EXPECT_EQ(remove(2, {Struct(kSource, {Atom(kSelf)})}), uint32_t{ASLC_SUSPEND});
+  ASSERT_EQ(held(b), 1u);
+  EXPECT_TRUE(same(annotationsOf(0), List({Struct(kSource, {Atom(kAlice)})})));
+}

@@ -1,0 +1,183 @@
+/* Annotations of beliefs, as Jason keeps them: a list without duplicates,
+ * in Jason's term order, with the belief's sources (`source(self)`,
+ * `source(percept)`) among them. A predicate the program never annotates
+ * stores no list: its beliefs have one source, implied by the predicate. */
+#include "internal.h"
+
+/* An annotation list has at most this many elements (each takes two cells
+ * or more, and a term at most ASLC_SCRATCH_CELLS). */
+#define MAX_ANNOTATIONS (ASLC_SCRATCH_CELLS / 2)
+
+static const aslc_cell *next_element(const aslc_cell *cons) { return cons + 1 + cons[1].size; }
+
+const aslc_cell *aslc_rt_annotations_of(const aslc_program *p, const aslc_predicate *d, const aslc_cell *belief) {
+  if (!(d->flags & ASLC_PREDICATE_ANNOTATED)) {
+    return d->flags & ASLC_PREDICATE_PERCEPT ? p->annotations->percept : p->annotations->self;
+  }
+  for (uint32_t k = 0; k < d->arity; ++k) belief += belief->size;
+  return belief;
+}
+
+/* ------------------------------------------------------------- order */
+
+static int compare_text(const char *a, const char *b) {
+  while (*a && *a == *b) ++a, ++b;
+  return (unsigned char)*a - (unsigned char)*b;
+}
+
+static int sign(int32_t c) { return (c > 0) - (c < 0); }
+
+/* Numbers, then strings, then atoms and structures (fewer arguments first,
+ * then by name, then argument by argument), then lists (shorter first). */
+static int rank(const aslc_cell *t) {
+  switch (t->tag) {
+    case ASLC_INT:
+    case ASLC_FLOAT: return 0;
+    case ASLC_STRING: return 1;
+    case ASLC_NIL:
+    case ASLC_CONS: return 3;
+    default: return 2;
+  }
+}
+
+static float number(const aslc_cell *t) {
+  if (t->tag == ASLC_INT) return (float)(int32_t)t->value;
+  float f;
+  __builtin_memcpy(&f, &t->value, sizeof f);
+  return f;
+}
+
+static uint32_t length(const aslc_cell *list) {
+  uint32_t n = 0;
+  for (; list->tag == ASLC_CONS; list = next_element(list)) ++n;
+  return n;
+}
+
+static int compare(const aslc_program *p, const aslc_cell *a, const aslc_cell *b) {
+  int ra = rank(a), rb = rank(b);
+  if (ra != rb) return ra < rb ? -1 : 1;
+  switch (ra) {
+    case 0: {
+      float x = number(a), y = number(b);
+      return x < y ? -1 : x > y;
+    }
+    case 1: return sign(compare_text(p->strings[a->value], p->strings[b->value]));
+    case 3: {
+      uint32_t la = length(a), lb = length(b);
+      if (la != lb) return la < lb ? -1 : 1;
+      for (; a->tag == ASLC_CONS; a = next_element(a), b = next_element(b)) {
+        int c = compare(p, a + 1, b + 1);
+        if (c) return c;
+      }
+      return 0;
+    }
+    default: {
+      if (a->arity != b->arity) return a->arity < b->arity ? -1 : 1;
+      int c = sign(compare_text(p->atoms[a->value], p->atoms[b->value]));
+      const aslc_cell *x = a + 1, *y = b + 1;
+      for (uint32_t k = 0; !c && k < a->arity; ++k, x += x->size, y += y->size) c = compare(p, x, y);
+      return c;
+    }
+  }
+}
+
+/* ------------------------------------------------------------- lists */
+
+/* The elements of `list` (at most MAX_ANNOTATIONS) into `out`; their count. */
+static uint32_t elements(const aslc_cell *list, const aslc_cell **out) {
+  uint32_t n = 0;
+  for (; list->tag == ASLC_CONS && n < MAX_ANNOTATIONS; list = next_element(list)) out[n++] = list + 1;
+  return n;
+}
+
+static bool contains(const aslc_cell *const *items, uint32_t n, const aslc_cell *t) {
+  for (uint32_t k = 0; k < n; ++k) {
+    if (aslc_rt_equal(items[k], t)) return true;
+  }
+  return false;
+}
+
+/* Writes the list of `n` terms; its cells, or -1 if it needs more than `room`. */
+static int32_t write_list(const aslc_cell *const *items, uint32_t n, aslc_cell *out, uint32_t room) {
+  uint32_t total = 1;
+  for (uint32_t k = 0; k < n; ++k) total += 1u + items[k]->size;
+  if (total > room) return -1;
+  uint32_t at = 0;
+  for (uint32_t k = 0; k < n; ++k) {
+    aslc_cell cons = {ASLC_CONS, 2, (uint16_t)(total - at), 0};
+    out[at++] = cons;
+    __builtin_memcpy(out + at, items[k], items[k]->size * sizeof *out);
+    at += items[k]->size;
+  }
+  aslc_cell nil = {ASLC_NIL, 0, 1, 0};
+  out[at] = nil;
+  return (int32_t)total;
+}
+
+static bool is_source(const aslc_program *p, const aslc_cell *t) {
+  return t->tag == ASLC_STRUCT && t->arity == 1 && t->value == p->annotations->source;
+}
+
+static bool has_source(const aslc_program *p, const aslc_cell *const *items, uint32_t n) {
+  for (uint32_t k = 0; k < n; ++k) {
+    if (is_source(p, items[k])) return true;
+  }
+  return false;
+}
+
+/* ------------------------------------------------------------- operations */
+
+bool aslc_rt_annotations_subset(const aslc_program *p, const aslc_cell *pattern, const aslc_cell *list, aslc_cell *vars,
+                                aslc_trail *trail) {
+  if (pattern->tag != ASLC_CONS) return true; /* [] */
+  const aslc_cell *wanted = pattern + 1, *rest = next_element(pattern);
+  for (const aslc_cell *c = list; c->tag == ASLC_CONS; c = next_element(c)) {
+    uint32_t mark = trail->count;
+    if (aslc_rt_unify(p, wanted, c + 1, vars, trail) && aslc_rt_annotations_subset(p, rest, list, vars, trail)) return true;
+    aslc_rt_undo(vars, trail, mark);
+  }
+  return false;
+}
+
+int32_t aslc_rt_annotations_merge(const aslc_program *p, aslc_cell *list, uint32_t room, const aslc_cell *additions,
+                                  aslc_cell *added, uint32_t added_room) {
+  const aslc_cell *items[2 * MAX_ANNOTATIONS], *fresh[MAX_ANNOTATIONS];
+  uint32_t n = elements(list, items), new_count = 0;
+  const aslc_cell *candidates[MAX_ANNOTATIONS];
+  uint32_t m = elements(additions, candidates);
+  for (uint32_t k = 0; k < m; ++k) {
+    if (contains(items, n, candidates[k])) continue;
+    fresh[new_count++] = candidates[k];
+    /* Insertion sort: lists are short. */
+    uint32_t at = n++;
+    while (at > 0 && compare(p, items[at - 1], candidates[k]) > 0) {
+      items[at] = items[at - 1];
+      --at;
+    }
+    items[at] = candidates[k];
+  }
+  if (new_count == 0) return 0;
+  if (n > MAX_ANNOTATIONS || write_list(fresh, new_count, added, added_room) < 0) return -1;
+  aslc_cell merged[ASLC_SCRATCH_CELLS];
+  int32_t cells = write_list(items, n, merged, room < ASLC_SCRATCH_CELLS ? room : ASLC_SCRATCH_CELLS);
+  if (cells < 0) return -1;
+  __builtin_memcpy(list, merged, (uint32_t)cells * sizeof *list);
+  return 1;
+}
+
+bool aslc_rt_annotations_remove(const aslc_program *p, aslc_cell *list, const aslc_cell *removals) {
+  const aslc_cell *items[MAX_ANNOTATIONS], *gone[MAX_ANNOTATIONS], *kept[MAX_ANNOTATIONS] = {0};
+  uint32_t n = elements(list, items), m = elements(removals, gone), k = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    if (!contains(gone, m, items[i])) kept[k++] = items[i];
+  }
+  aslc_cell rest[ASLC_SCRATCH_CELLS];
+  int32_t cells = write_list(kept, k, rest, ASLC_SCRATCH_CELLS); /* no larger than before */
+  __builtin_memcpy(list, rest, (uint32_t)cells * sizeof *list);
+  return has_source(p, kept, k);
+}
+
+bool aslc_rt_annotations_sourced(const aslc_program *p, const aslc_cell *list) {
+  const aslc_cell *items[MAX_ANNOTATIONS];
+  return has_source(p, items, elements(list, items));
+}
