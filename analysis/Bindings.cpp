@@ -56,12 +56,10 @@ class Walker {
         if (goals_ == GoalBindings::Bind) addVariables(*f.term, bound);
         return;
       case FormulaKind::Test:             // answered by a ground belief or a +?g plan
-      case FormulaKind::RemoveBelief:     // matched a ground belief
-      case FormulaKind::RemoveBeliefNewFocus:
       case FormulaKind::Constraint:       // held: one side was ground, so both are now
         addVariables(*f.term, bound);
         return;
-      default: return;  // actions, .print, !!g and belief additions bind nothing
+      default: return;  // actions, .print, !!g, belief additions, and -b (which may find nothing) bind nothing
     }
   }
 

@@ -70,6 +70,9 @@ struct Use {
   std::size_t plan;
   bool writes;
   Names bound;
+  // A write: the variables that may hold a value when it is built (the
+  // others are unbound there, one cell).
+  std::optional<Names> seen;
 };
 
 // `lhs = rhs` in a plan.
@@ -88,6 +91,7 @@ class Collector : public BindingVisitor {
   std::vector<Use> uses;
   std::vector<Meet> meets;
   std::vector<std::pair<const Term*, std::size_t>> printed;  // built once, never stored
+  std::map<Channel, std::vector<std::size_t>> answers;        // the plans that answer each goal
 
   void plan(std::size_t index, const GroundArguments& ground) {
     const Plan& plan = agent_.plans[index];
@@ -97,11 +101,11 @@ class Collector : public BindingVisitor {
     plan_ = index;
     Flow flow = plan.trigger.type == TriggerType::Belief ? Flow::Belief
                 : plan.trigger.type == TriggerType::Achieve ? Flow::Goal : Flow::Test;
-    uses.push_back({{flow, *sig}, trigger, index, false, {}});
-    if (flow != Flow::Belief) {
-      // Its trigger, as the plan ends, answers the goal.
-      uses.push_back({{flow == Flow::Goal ? Flow::GoalAnswer : Flow::TestAnswer, *sig}, trigger, index, true, {}});
-    }
+    uses.push_back({{flow, *sig}, trigger, index, false, {}, {}});
+    // Its trigger, as the plan ends, answers the goal.
+    if (flow != Flow::Belief) answers[{flow == Flow::Goal ? Flow::GoalAnswer : Flow::TestAnswer, *sig}].push_back(index);
+    seen_.clear();
+    forEachVariable(*trigger, [&](const std::string& name, SourceRange) { seen_.insert(name); });
     // A finished goal counts as binding its arguments: a plan that leaves
     // one unbound lets a later formula bind it, and a larger term than its
     // room then faults TERM_TOO_LARGE (docs/bounds.md).
@@ -109,23 +113,39 @@ class Collector : public BindingVisitor {
   }
 
   void condition(const Term& t, const Names& bound) override {
-    if (const auto* b = t.as<Binary>()) {
-      if (b->op == BinaryOp::And || b->op == BinaryOp::Or) {
-        condition(*b->lhs, bound);
-        condition(*b->rhs, bound);
-      } else if (b->op == BinaryOp::Unify) {
-        meets.push_back({b->lhs.get(), b->rhs.get(), plan_, bound});
-      }
-    } else if (const auto* u = t.as<Unary>()) {
-      if (u->op == UnaryOp::Not) condition(*u->operand, bound);
-    } else {
-      use(Flow::Belief, t, false, bound);
-    }
+    conditionParts(t, bound);
+    see(t);
   }
 
   void formula(const Formula& f, const Names& bound) override {
     const Term* t = f.term.get();
     if (!t) return;
+    formulaUses(f, *t, bound);
+    see(*t);
+  }
+
+ private:
+  void see(const Term& t) {
+    forEachVariable(t, [&](const std::string& name, SourceRange) { seen_.insert(name); });
+  }
+
+  void conditionParts(const Term& t, const Names& bound) {
+    if (const auto* b = t.as<Binary>()) {
+      if (b->op == BinaryOp::And || b->op == BinaryOp::Or) {
+        conditionParts(*b->lhs, bound);
+        conditionParts(*b->rhs, bound);
+      } else if (b->op == BinaryOp::Unify) {
+        meets.push_back({b->lhs.get(), b->rhs.get(), plan_, bound});
+      }
+    } else if (const auto* u = t.as<Unary>()) {
+      if (u->op == UnaryOp::Not) conditionParts(*u->operand, bound);
+    } else {
+      use(Flow::Belief, t, false, bound);
+    }
+  }
+
+  void formulaUses(const Formula& f, const Term& term, const Names& bound) {
+    const Term* t = &term;
     switch (f.kind) {
       case FormulaKind::Achieve:
       case FormulaKind::AchieveAsync:
@@ -144,7 +164,7 @@ class Collector : public BindingVisitor {
       case FormulaKind::ReplaceBelief: use(Flow::Belief, *t, true, bound); return;
       case FormulaKind::RemoveBelief:
       case FormulaKind::RemoveBeliefNewFocus: use(Flow::Belief, *t, false, bound); return;
-      case FormulaKind::Constraint: condition(*t, bound); return;
+      case FormulaKind::Constraint: conditionParts(*t, bound); return;
       case FormulaKind::Action:
         if (const auto* l = t->as<Literal>(); l && l->isInternalAction()) {
           for (const TermPtr& a : l->args) printed.push_back({a.get(), plan_});
@@ -154,37 +174,75 @@ class Collector : public BindingVisitor {
     }
   }
 
- private:
   void use(Flow flow, const Term& term, bool writes, const Names& bound) {
     const auto* l = term.as<Literal>();
     if (!l || l->isInternalAction()) return;
     if (auto sig = signatureOf(*l)) {
       if (flow == Flow::Belief && rules_.contains(*sig)) flow = Flow::Rule;
-      uses.push_back({{flow, *sig}, l, plan_, writes, bound});
+      uses.push_back({{flow, *sig}, l, plan_, writes, bound, writes ? std::optional<Names>(seen_) : std::nullopt});
     }
   }
 
   const Agent& agent_;
   std::map<Signature, std::vector<std::size_t>> rules_;
   std::size_t plan_ = 0;
+  Names seen_;  // the plan's variables that occurred before the formula visited
 };
 
 // Widths only grow and stop at kMaxTermCells, so the iteration ends.
 class Solver {
  public:
-  Solver(TermWidths& widths, std::map<Signature, unsigned> annotations)
-      : widths_(widths), annotations_(std::move(annotations)) {}
+  Solver(const Agent& agent, TermWidths& widths, std::map<Signature, unsigned> annotations,
+         std::map<Channel, std::vector<std::size_t>> answers)
+      : agent_(agent), widths_(widths), annotations_(std::move(annotations)), answers_(std::move(answers)) {}
 
   bool changed = false;
   std::map<const Term*, unsigned> tooLarge;  // terms that can exceed the limit, and the cells first seen
 
-  unsigned built(const Term& t, std::size_t plan) {
-    unsigned cells = widths_.cellsIn(t, plan == kNoPlan ? std::nullopt : std::optional<std::size_t>(plan));
-    if (cells > kMaxTermCells) {
-      tooLarge.emplace(&t, cells);
-      return kMaxTermCells;
+  // The cells `t` takes when plan `plan` builds it; a variable not in
+  // `seen` is unbound there (one cell).
+  unsigned built(const Term& t, std::size_t plan, const Names* seen = nullptr) {
+    if (plan == kNoPlan) return checked(t, cellsOf(t));
+    const FrameLayout& frame = widths_.frames[plan];
+    return checked(t, cellsOf(t, [&](const Variable& v) {
+      auto it = frame.variables.find(v.name);
+      if (v.anonymous() || it == frame.variables.end() || (seen && !seen->contains(v.name))) return 1u;
+      return it->second.cells;
+    }));
+  }
+
+  // Reports a term that can exceed the limit, and takes the limit instead.
+  unsigned checked(const Term& t, unsigned cells) {
+    if (cells <= kMaxTermCells) return cells;
+    tooLarge.emplace(&t, cells);
+    return kMaxTermCells;
+  }
+
+  // What argument `k` of the goal `site` posts comes back as: each
+  // answering plan's trigger argument, where a variable that is a whole
+  // trigger argument the site passes ground has that argument's value (so
+  // '+!pair(A, B, [A, B])' answers [x,f(y)] to '!pair(x, f(y), L)' however
+  // large other posts make A), any other variable its room.
+  unsigned answer(const Use& site, std::size_t k) {
+    unsigned widest = 0;
+    auto plans = answers_.find(site.channel);
+    if (plans == answers_.end()) return 0;
+    for (std::size_t plan : plans->second) {
+      const auto* trigger = agent_.plans[plan].trigger.literal->as<Literal>();
+      if (!trigger || k >= trigger->args.size()) continue;
+      unsigned cells = cellsOf(*trigger->args[k], [&](const Variable& v) {
+        for (std::size_t j = 0; j < trigger->args.size() && j < site.literal->args.size(); ++j) {
+          const auto* whole = trigger->args[j]->as<Variable>();
+          if (whole && whole->name == v.name && groundIn(*site.literal->args[j], site.bound)) {
+            return built(*site.literal->args[j], site.plan);
+          }
+        }
+        auto it = widths_.frames[plan].variables.find(v.name);
+        return v.anonymous() || it == widths_.frames[plan].variables.end() ? 1u : it->second.cells;
+      });
+      widest = std::max(widest, std::min(cells, kMaxTermCells));
     }
-    return cells;
+    return widest;
   }
 
   void write(const Channel& c, std::size_t k, unsigned cells) {
@@ -207,7 +265,11 @@ class Solver {
     for (std::size_t k = 0; k < u.literal->args.size(); ++k) {
       const Term& arg = *u.literal->args[k];
       if (u.writes) {
-        write(u.channel, k, built(arg, u.plan));
+        write(u.channel, k, built(arg, u.plan, u.seen ? &*u.seen : nullptr));
+        continue;
+      }
+      if (u.channel.first == Flow::GoalAnswer || u.channel.first == Flow::TestAnswer) {
+        if (!groundIn(arg, u.bound)) receive(arg, answer(u, k), u.plan, u.bound);
         continue;
       }
       auto c = channels_.find(u.channel);
@@ -219,7 +281,9 @@ class Solver {
   // value: a variable takes the other side's width where that side is
   // ground before the formula; a structure's variables take what the other
   // side's value can leave for them.
-  void meet(const Term& a, const Term& b, std::size_t plan, const Names& bound) {
+  // Arguments are matched left to right, as the runtime does: what one
+  // pair binds is bound for the next (`[X, Y] = [[1, 2], X]`).
+  void meet(const Term& a, const Term& b, std::size_t plan, Names& bound) {
     const auto* va = a.as<Variable>();
     const auto* vb = b.as<Variable>();
     if (va || vb) {
@@ -227,6 +291,9 @@ class Solver {
       const Term& other = va ? b : a;
       if (groundIn(other, bound)) receive(var, built(other, plan), plan, bound);
       if (!var.as<Variable>()->anonymous()) receive(other, built(var, plan), plan, bound);
+      // Matched: both sides are ground now.
+      forEachVariable(a, [&](const std::string& name, SourceRange) { bound.insert(name); });
+      forEachVariable(b, [&](const std::string& name, SourceRange) { bound.insert(name); });
       return;
     }
     const auto* la = a.as<Literal>();
@@ -265,7 +332,7 @@ class Solver {
 
   // Element by element; where one list ends in a tail, the other's
   // remaining elements (and tail) are its value.
-  void meetLists(const List& a, std::size_t i, const List& b, std::size_t j, std::size_t plan, const Names& bound) {
+  void meetLists(const List& a, std::size_t i, const List& b, std::size_t j, std::size_t plan, Names& bound) {
     for (; i < a.elements.size() && j < b.elements.size(); ++i, ++j) meet(*a.elements[i], *b.elements[j], plan, bound);
     const List* longer = i < a.elements.size() ? &a : j < b.elements.size() ? &b : nullptr;
     const List* shorter = longer == &a ? &b : &a;
@@ -297,8 +364,10 @@ class Solver {
     }
   }
 
+  const Agent& agent_;
   TermWidths& widths_;
   std::map<Signature, unsigned> annotations_;  // storedAnnotations()
+  std::map<Channel, std::vector<std::size_t>> answers_;
   std::map<Channel, std::vector<unsigned>> channels_;
 };
 
@@ -343,7 +412,7 @@ TermWidths computeTermWidths(const Program& program, const std::vector<Signature
   for (std::size_t i = 0; i < agent.plans.size(); ++i) collected.plan(i, ground);
   const std::vector<Use>& uses = collected.uses;
 
-  Solver solver(widths, storedAnnotations(agent));
+  Solver solver(agent, widths, storedAnnotations(agent), collected.answers);
   // Constants and percepts write once.
   auto writeConstants = [&](Flow flow, const Term& literal) {
     const auto* l = literal.as<Literal>();
@@ -363,7 +432,10 @@ TermWidths computeTermWidths(const Program& program, const std::vector<Signature
   do {
     solver.changed = false;
     for (const Use& u : uses) solver.run(u);
-    for (const Meet& m : collected.meets) solver.meet(*m.lhs, *m.rhs, m.plan, m.bound);
+    for (const Meet& m : collected.meets) {
+      Names bound = m.bound;
+      solver.meet(*m.lhs, *m.rhs, m.plan, bound);
+    }
   } while (solver.changed);
 
   for (const auto& [term, plan] : collected.printed) solver.built(*term, plan);
