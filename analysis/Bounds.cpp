@@ -308,7 +308,9 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   for (const InitialGoal& g : program.agent().initialGoals) b.eventCells = std::max(b.eventCells, widths.argumentCells(*g.literal, std::nullopt));
   for (const Belief& belief : program.agent().beliefs) b.eventCells = std::max(b.eventCells, widths.argumentCells(*belief.literal, std::nullopt));
   for (const Signature& p : percepts) b.eventCells = std::max(b.eventCells, static_cast<unsigned>(p.arity));
-  b.solver = solverSize(program);
+  std::vector<unsigned> clauseCells;
+  for (const FrameLayout& clause : widths.clauses) clauseCells.push_back(clause.cells);
+  b.solver = solverSize(program, clauseCells);
 
   ExplorationLimits limits;
   auto eventsBudget = declarations.budgets.find("events");
@@ -434,6 +436,7 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
     b.frameCells = std::max(b.frameCells, static_cast<unsigned>(cells));
   }
   b.frames = std::move(widths.frames);
+  b.clauses = std::move(widths.clauses);
   sizeMemory(b);
   if (b.complete) checkBudgets(b, declarations, diags);
   return b;

@@ -75,7 +75,8 @@ struct Bounds {
   unsigned intentions = 0;
   unsigned events = 0;
   unsigned frameCells = 0;  // term storage per frame
-  std::vector<FrameLayout> frames;  // per plan: where its variables live
+  std::vector<FrameLayout> frames;   // per plan: where its variables live
+  std::vector<FrameLayout> clauses;  // per rule clause: its variables in the solver
   unsigned eventCells = 0;  // arguments per queued event
   SolverSize solver;        // the rule solver's stacks
   std::vector<BeliefBound> beliefs;

@@ -34,7 +34,8 @@ SolverSize max(const SolverSize& a, const SolverSize& b) {
 // once (an over-approximation for the two sides of a `|`).
 class Sizer {
  public:
-  explicit Sizer(const Agent& agent) : agent_(agent), rules_(rulesOf(agent)) {}
+  Sizer(const Agent& agent, const std::vector<unsigned>& clauseCells)
+      : agent_(agent), clauseCells_(clauseCells), rules_(rulesOf(agent)) {}
 
   // A query of compiled code: each rule call in it starts at the top.
   SolverSize query(const Term& q) {
@@ -79,11 +80,7 @@ class Sizer {
     SolverSize most;
     for (std::size_t k : rules_.at(sig)) {
       const Rule& r = agent_.rules[k];
-      std::set<std::string> vars;
-      auto add = [&](const std::string& name, SourceRange) { vars.insert(name); };
-      forEachVariable(*r.head, add);
-      if (r.body) forEachVariable(*r.body, add);
-      SolverSize clause{static_cast<unsigned>(vars.size()), 0, 0};
+      SolverSize clause{k < clauseCells_.size() ? clauseCells_[k] : 0, 0, 0};
       if (r.body) walk(*r.body, depth - 1, false, clause);
       most = max(most, clause);
     }
@@ -92,6 +89,7 @@ class Sizer {
   }
 
   const Agent& agent_;
+  const std::vector<unsigned>& clauseCells_;
   std::map<Signature, std::vector<std::size_t>> rules_;
   std::map<std::pair<Signature, unsigned>, SolverSize> memo_;
 };
@@ -110,10 +108,10 @@ void forEachQuery(const Body& body, Fn&& fn) {
 
 }  // namespace
 
-SolverSize solverSize(const Program& program) {
+SolverSize solverSize(const Program& program, const std::vector<unsigned>& clauseCells) {
   const Agent& agent = program.agent();
   if (agent.rules.empty()) return {};
-  Sizer sizer(agent);
+  Sizer sizer(agent, clauseCells);
   SolverSize most;
   auto query = [&](const Term& q) { most = max(most, sizer.query(q)); };
   for (const Plan& plan : agent.plans) {

@@ -27,6 +27,7 @@ struct SolverSize {
 
 // Enough for every query of the plans (contexts, test goals, conditions)
 // whose rules nest at most kRuleDepth deep.
-SolverSize solverSize(const Program& program);
+// `clauseCells`: per Agent::rules, the cells its variables take (TermWidths).
+SolverSize solverSize(const Program& program, const std::vector<unsigned>& clauseCells);
 
 }  // namespace aslc::analysis

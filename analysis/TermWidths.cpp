@@ -57,7 +57,9 @@ namespace {
 // Where values travel between terms of different plans: the beliefs of a
 // predicate, the events of a goal, the answers of a rule, and the
 // bindings a finished goal hands back to the formula that posted it.
-enum class Flow : std::uint8_t { Belief, Goal, Test, Rule, GoalAnswer, TestAnswer };
+// A rule's answers are its clause heads (Rule), its calls' arguments what
+// the heads meet (RuleCall).
+enum class Flow : std::uint8_t { Belief, Goal, Test, Rule, RuleCall, GoalAnswer, TestAnswer };
 using Channel = std::pair<Flow, Signature>;
 constexpr std::size_t kNoPlan = static_cast<std::size_t>(-1);  // initial beliefs and goals: constants
 
@@ -75,13 +77,90 @@ struct Use {
   std::optional<Names> seen;
 };
 
-// `lhs = rhs` in a plan.
+// `lhs = rhs` in a plan or a clause.
 struct Meet {
   const Term* lhs;
   const Term* rhs;
   std::size_t plan;
   Names bound;
 };
+
+// Per rule: whether each argument is ground at every call (compiled
+// queries and clause bodies).
+using RuleGround = std::map<Signature, std::vector<bool>>;
+
+// The variables of the head's arguments every call passes ground.
+Names headBound(const Literal& head, const RuleGround& ground) {
+  Names bound;
+  auto sig = signatureOf(head);
+  auto always = sig ? ground.find(*sig) : ground.end();
+  for (std::size_t k = 0; k < head.args.size(); ++k) {
+    if (always == ground.end() || always->second[k]) {
+      forEachVariable(*head.args[k], [&](const std::string& name, SourceRange) { bound.insert(name); });
+    }
+  }
+  return bound;
+}
+
+// A clause body's literals and relations in order, each with what is
+// certainly bound before it: the head's always-ground arguments, then what
+// each part of a conjunction bound (it held); under `|` and `not` nothing.
+template <typename Visit>
+void walkClause(const Term& t, Names& bound, Visit&& visit) {
+  const auto* b = t.as<Binary>();
+  if (b && b->op == BinaryOp::And) {
+    walkClause(*b->lhs, bound, visit);
+    walkClause(*b->rhs, bound, visit);
+    return;
+  }
+  if (b && b->op == BinaryOp::Or) {
+    Names left = bound, right = bound;
+    walkClause(*b->lhs, left, visit);
+    walkClause(*b->rhs, right, visit);
+    return;
+  }
+  if (const auto* u = t.as<Unary>(); u && u->op == UnaryOp::Not) {
+    Names inner = bound;
+    walkClause(*u->operand, inner, visit);
+    return;
+  }
+  visit(t, bound);
+  forEachVariable(t, [&](const std::string& name, SourceRange) { bound.insert(name); });
+}
+
+// Starts from the compiled queries' calls (`calls`: their RuleCall writes)
+// and loses groundness through clause bodies to a fixed point.
+RuleGround ruleGround(const Agent& agent, const std::vector<Use>& calls) {
+  RuleGround ground;
+  std::map<Signature, std::vector<std::size_t>> rules = rulesOf(agent);
+  bool changed = false;
+  auto post = [&](const Literal& call, const Names& bound) {
+    auto sig = signatureOf(call);
+    if (!sig || !rules.contains(*sig)) return;
+    std::vector<bool>& args = ground.try_emplace(*sig, call.args.size(), true).first->second;
+    for (std::size_t k = 0; k < call.args.size() && k < args.size(); ++k) {
+      if (args[k] && !groundIn(*call.args[k], bound)) {
+        args[k] = false;
+        changed = true;
+      }
+    }
+  };
+  for (const Use& u : calls) {
+    if (u.writes && u.channel.first == Flow::RuleCall) post(*u.literal, u.bound);
+  }
+  do {
+    changed = false;
+    for (const Rule& rule : agent.rules) {
+      const auto* head = rule.head->as<Literal>();
+      if (!head || !rule.body) continue;
+      Names bound = headBound(*head, ground);
+      walkClause(*rule.body, bound, [&](const Term& part, const Names& before) {
+        if (const auto* l = part.as<Literal>()) post(*l, before);
+      });
+    }
+  } while (changed);
+  return ground;
+}
 
 // The uses and meets of every plan, each with what is bound before it.
 class Collector : public BindingVisitor {
@@ -178,11 +257,38 @@ class Collector : public BindingVisitor {
     const auto* l = term.as<Literal>();
     if (!l || l->isInternalAction()) return;
     if (auto sig = signatureOf(*l)) {
-      if (flow == Flow::Belief && rules_.contains(*sig)) flow = Flow::Rule;
+      if (flow == Flow::Belief && rules_.contains(*sig)) {
+        flow = Flow::Rule;
+        uses.push_back({{Flow::RuleCall, *sig}, l, plan_, true, bound, seen_});  // what the heads meet
+      }
       uses.push_back({{flow, *sig}, l, plan_, writes, bound, writes ? std::optional<Names>(seen_) : std::nullopt});
     }
   }
 
+ public:
+  // Clause `k` of the rules, in scope `scope`: its head meets the calls'
+  // arguments; its body's beliefs, calls and `=` as in a context, with
+  // what is bound before each (walkClause).
+  void clause(std::size_t k, std::size_t scope, const RuleGround& ground) {
+    const Rule& rule = agent_.rules[k];
+    const auto* head = rule.head->as<Literal>();
+    auto sig = head ? signatureOf(*head) : std::nullopt;
+    if (!sig) return;
+    plan_ = scope;
+    uses.push_back({{Flow::RuleCall, *sig}, head, scope, false, {}, {}});
+    answers[{Flow::Rule, *sig}].push_back(scope);
+    seen_.clear();
+    see(*rule.head);
+    Names bound = headBound(*head, ground);
+    if (rule.body) {
+      walkClause(*rule.body, bound, [&](const Term& part, const Names& before) {
+        conditionParts(part, before);
+        see(part);
+      });
+    }
+  }
+
+ private:
   const Agent& agent_;
   std::map<Signature, std::vector<std::size_t>> rules_;
   std::size_t plan_ = 0;
@@ -203,7 +309,7 @@ class Solver {
   // `seen` is unbound there (one cell).
   unsigned built(const Term& t, std::size_t plan, const Names* seen = nullptr) {
     if (plan == kNoPlan) return checked(t, cellsOf(t));
-    const FrameLayout& frame = widths_.frames[plan];
+    const FrameLayout& frame = scope(plan);
     return checked(t, cellsOf(t, [&](const Variable& v) {
       auto it = frame.variables.find(v.name);
       if (v.anonymous() || it == frame.variables.end() || (seen && !seen->contains(v.name))) return 1u;
@@ -228,7 +334,9 @@ class Solver {
     auto plans = answers_.find(site.channel);
     if (plans == answers_.end()) return 0;
     for (std::size_t plan : plans->second) {
-      const auto* trigger = agent_.plans[plan].trigger.literal->as<Literal>();
+      const Term& head = plan < agent_.plans.size() ? *agent_.plans[plan].trigger.literal
+                                                    : *agent_.rules[plan - agent_.plans.size()].head;
+      const auto* trigger = head.as<Literal>();
       if (!trigger || k >= trigger->args.size()) continue;
       unsigned cells = cellsOf(*trigger->args[k], [&](const Variable& v) {
         for (std::size_t j = 0; j < trigger->args.size() && j < site.literal->args.size(); ++j) {
@@ -237,12 +345,18 @@ class Solver {
             return built(*site.literal->args[j], site.plan);
           }
         }
-        auto it = widths_.frames[plan].variables.find(v.name);
-        return v.anonymous() || it == widths_.frames[plan].variables.end() ? 1u : it->second.cells;
+        auto it = scope(plan).variables.find(v.name);
+        return v.anonymous() || it == scope(plan).variables.end() ? 1u : it->second.cells;
       });
       widest = std::max(widest, std::min(cells, kMaxTermCells));
     }
     return widest;
+  }
+
+  // Plans first, then the rules' clauses (scope plans + k: rule k).
+  FrameLayout& scope(std::size_t index) {
+    std::size_t plans = widths_.frames.size();
+    return index < plans ? widths_.frames[index] : widths_.clauses[index - plans];
   }
 
   void write(const Channel& c, std::size_t k, unsigned cells) {
@@ -268,7 +382,7 @@ class Solver {
         write(u.channel, k, built(arg, u.plan, u.seen ? &*u.seen : nullptr));
         continue;
       }
-      if (u.channel.first == Flow::GoalAnswer || u.channel.first == Flow::TestAnswer) {
+      if (u.channel.first == Flow::GoalAnswer || u.channel.first == Flow::TestAnswer || u.channel.first == Flow::Rule) {
         if (!groundIn(arg, u.bound)) receive(arg, answer(u, k), u.plan, u.bound);
         continue;
       }
@@ -292,8 +406,9 @@ class Solver {
       if (groundIn(other, bound)) receive(var, built(other, plan), plan, bound);
       if (!var.as<Variable>()->anonymous()) receive(other, built(var, plan), plan, bound);
       // Matched: both sides are ground now.
-      forEachVariable(a, [&](const std::string& name, SourceRange) { bound.insert(name); });
-      forEachVariable(b, [&](const std::string& name, SourceRange) { bound.insert(name); });
+      for (const Term* side : {&a, &b}) {
+        forEachVariable(*side, [&](const std::string& name, SourceRange) { bound.insert(name); });
+      }
       return;
     }
     const auto* la = a.as<Literal>();
@@ -310,8 +425,8 @@ class Solver {
  private:
   void raise(std::size_t plan, const std::string& name, unsigned cells) {
     if (plan == kNoPlan) return;
-    auto it = widths_.frames[plan].variables.find(name);
-    if (it == widths_.frames[plan].variables.end() || cells <= it->second.cells) return;
+    auto it = scope(plan).variables.find(name);
+    if (it == scope(plan).variables.end() || cells <= it->second.cells) return;
     it->second.cells = std::min(cells, kMaxTermCells);
     changed = true;
   }
@@ -333,7 +448,9 @@ class Solver {
   // Element by element; where one list ends in a tail, the other's
   // remaining elements (and tail) are its value.
   void meetLists(const List& a, std::size_t i, const List& b, std::size_t j, std::size_t plan, Names& bound) {
-    for (; i < a.elements.size() && j < b.elements.size(); ++i, ++j) meet(*a.elements[i], *b.elements[j], plan, bound);
+    for (; i < a.elements.size() && j < b.elements.size(); ++i, ++j) {
+      meet(*a.elements[i], *b.elements[j], plan, bound);
+    }
     const List* longer = i < a.elements.size() ? &a : j < b.elements.size() ? &b : nullptr;
     const List* shorter = longer == &a ? &b : &a;
     if (!longer) {
@@ -371,32 +488,43 @@ class Solver {
   std::map<Channel, std::vector<unsigned>> channels_;
 };
 
-FrameLayout initialLayout(const Plan& plan) {
+// What a scope's variables occur in, in order: a plan's trigger, context
+// and body; a clause's head and body.
+struct Occurrences {
+  const Term* first;
+  const Term* second;
+  const Body* body;
+  template <typename Fn>
+  void forEach(Fn&& fn) const {
+    if (first) forEachVariable(*first, fn);
+    if (second) forEachVariable(*second, fn);
+    if (body) forEachVariable(*body, fn);
+  }
+};
+
+FrameLayout layoutOf(const Occurrences& in) {
   FrameLayout layout;
-  std::vector<std::string> order;
-  auto add = [&](const std::string& name, SourceRange) {
-    if (layout.variables.emplace(name, VariableSlot{}).second) order.push_back(name);
-  };
-  forEachVariable(*plan.trigger.literal, add);
-  if (plan.context) forEachVariable(*plan.context, add);
-  if (plan.body) forEachVariable(*plan.body, add);
-  layout.cells = static_cast<unsigned>(order.size());
+  in.forEach([&](const std::string& name, SourceRange) {
+    if (layout.variables.emplace(name, VariableSlot{}).second) ++layout.cells;
+  });
   return layout;
 }
 
+FrameLayout initialLayout(const Plan& plan) {
+  return layoutOf({plan.trigger.literal.get(), plan.context.get(), plan.body ? &*plan.body : nullptr});
+}
+FrameLayout initialLayout(const Term& head, const Term* body) { return layoutOf({&head, body, nullptr}); }
+
 // Offsets in order of first occurrence, now that the widths are known.
-void placeVariables(const Plan& plan, FrameLayout& layout) {
+void placeVariables(const Occurrences& in, FrameLayout& layout) {
   std::set<std::string> placed;
   layout.cells = 0;
-  auto place = [&](const std::string& name, SourceRange) {
+  in.forEach([&](const std::string& name, SourceRange) {
     if (!placed.insert(name).second) return;
     VariableSlot& slot = layout.variables.at(name);
     slot.offset = layout.cells;
     layout.cells += slot.cells;
-  };
-  forEachVariable(*plan.trigger.literal, place);
-  if (plan.context) forEachVariable(*plan.context, place);
-  if (plan.body) forEachVariable(*plan.body, place);
+  });
 }
 
 }  // namespace
@@ -406,10 +534,13 @@ TermWidths computeTermWidths(const Program& program, const std::vector<Signature
   const Agent& agent = program.agent();
   TermWidths widths;
   for (const Plan& plan : agent.plans) widths.frames.push_back(initialLayout(plan));
+  for (const Rule& rule : agent.rules) widths.clauses.push_back(initialLayout(*rule.head, rule.body.get()));
 
   GroundArguments ground = groundArguments(agent, GoalBindings::Bind);
   Collector collected(agent);
   for (std::size_t i = 0; i < agent.plans.size(); ++i) collected.plan(i, ground);
+  RuleGround calls = ruleGround(agent, collected.uses);
+  for (std::size_t k = 0; k < agent.rules.size(); ++k) collected.clause(k, agent.plans.size() + k, calls);
   const std::vector<Use>& uses = collected.uses;
 
   Solver solver(agent, widths, storedAnnotations(agent), collected.answers);
@@ -424,10 +555,6 @@ TermWidths computeTermWidths(const Program& program, const std::vector<Signature
   for (const InitialGoal& g : agent.initialGoals) writeConstants(Flow::Goal, *g.literal);
   for (const Signature& p : percepts) {
     for (std::size_t k = 0; k < p.arity; ++k) solver.write({Flow::Belief, p}, k, 1);
-  }
-  // A rule answers with its clauses' heads; their variables hold simple values.
-  for (const auto& [sig, clauses] : rulesOf(agent)) {
-    for (std::size_t c : clauses) writeConstants(Flow::Rule, *agent.rules[c].head);
   }
   do {
     solver.changed = false;
@@ -445,7 +572,13 @@ TermWidths computeTermWidths(const Program& program, const std::vector<Signature
         .note({}, "a variable bound to a structure or list holds a copy of it; a list that a recursion keeps extending "
                   "has no static bound");
   }
-  for (std::size_t i = 0; i < agent.plans.size(); ++i) placeVariables(agent.plans[i], widths.frames[i]);
+  for (std::size_t i = 0; i < agent.plans.size(); ++i) {
+    const Plan& plan = agent.plans[i];
+    placeVariables({plan.trigger.literal.get(), plan.context.get(), plan.body ? &*plan.body : nullptr}, widths.frames[i]);
+  }
+  for (std::size_t k = 0; k < agent.rules.size(); ++k) {
+    placeVariables({agent.rules[k].head.get(), agent.rules[k].body.get(), nullptr}, widths.clauses[k]);
+  }
   return widths;
 }
 

@@ -40,7 +40,8 @@ struct FrameLayout {
 };
 
 struct TermWidths {
-  std::vector<FrameLayout> frames;  // per Agent::plans
+  std::vector<FrameLayout> frames;   // per Agent::plans
+  std::vector<FrameLayout> clauses;  // per Agent::rules: a clause's variables in the solver
 
   // The cells `term` takes when plan `plan` builds it (none: a constant of
   // an initial belief or goal).

@@ -443,21 +443,17 @@ class Lowerer {
     }
     for (RuleModel& rule : model_.rules) {
       rule.first = static_cast<std::uint16_t>(model_.clauses.size());
-      for (std::size_t k : byPredicate.at(rule.signature)) model_.clauses.push_back(lowerClause(agent.rules[k]));
+      for (std::size_t k : byPredicate.at(rule.signature)) model_.clauses.push_back(lowerClause(agent.rules[k], k));
       rule.count = static_cast<std::uint16_t>(model_.clauses.size() - rule.first);
     }
   }
 
-  ClauseModel lowerClause(const Rule& rule) {
-    Variables vars;
-    // A clause's variables are one cell each in the solver (docs/bounds.md).
-    auto add = [&](const std::string& name, SourceRange) {
-      vars.emplace(name, analysis::VariableSlot{static_cast<unsigned>(vars.size()), 1});
-    };
-    forEachVariable(*rule.head, add);
-    if (rule.body) forEachVariable(*rule.body, add);
+  ClauseModel lowerClause(const Rule& rule, std::size_t index) {
+    // The clause's variables in the solver, with the rooms the analysis gave them.
+    const analysis::FrameLayout& layout = bounds_.clauses.at(index);
+    const Variables& vars = layout.variables;
     ClauseModel clause;
-    clause.variables = static_cast<unsigned>(vars.size());
+    clause.variables = layout.cells;
     const auto* head = rule.head->as<Literal>();
     if (head && head->hasAnnotations) unsupported(rule.range, "an annotated rule head", "annotations are not compiled yet");
     if (head) clause.head = pattern(head->args, &vars);
