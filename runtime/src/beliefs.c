@@ -9,6 +9,31 @@ static aslc_cell *slot(const aslc_predicate *d, uint32_t index) {
   return (aslc_cell *)(d->store + 1) + index * d->cells;
 }
 
+/* A predicate with rules (rt.h, aslc_rule): how many of its beliefs are in
+ * each group after the first. The store holds the groups in order, group 0
+ * (what was added at run time) in front. */
+static uint32_t *group_counts(const aslc_predicate *d) { return d->store + 1 + d->capacity * d->cells * 2u; }
+
+void aslc_rt_belief_group(const aslc_program *p, uint32_t predicate, uint32_t group, uint32_t *from, uint32_t *to) {
+  const aslc_predicate *d = &p->predicates[predicate];
+  uint32_t end = held(d);
+  for (uint32_t g = d->groups; g > group; --g) end -= group_counts(d)[g - 1];
+  *to = end;
+  *from = group == 0 ? 0 : end - group_counts(d)[group - 1];
+}
+
+/* Belief `index` leaves: its group has one fewer. */
+static void leave_group(const aslc_predicate *d, uint32_t index) {
+  uint32_t start = d->store[0];
+  for (uint32_t g = d->groups; g > 0; --g) {
+    start -= group_counts(d)[g - 1];
+    if (index >= start) {
+      group_counts(d)[g - 1]--;
+      return;
+    }
+  }
+}
+
 static bool same_args(const aslc_predicate *d, const aslc_cell *a, const aslc_cell *b) {
   for (uint32_t k = 0, at = 0; k < d->arity; ++k) {
     if (!aslc_rt_equal(a + at, b + at)) return false;
@@ -42,6 +67,7 @@ static bool insert_front(const aslc_program *p, const aslc_predicate *d, const a
 
 static void remove_at(const aslc_program *p, const aslc_predicate *d, uint32_t index) {
   uint32_t n = d->store[0];
+  if (d->groups) leave_group(d, index);
   if (d->cells) __builtin_memmove(slot(d, index), slot(d, index + 1), (n - index - 1) * d->cells * sizeof(aslc_cell));
   d->store[0] = n - 1;
   p->state->beliefs_held--;
@@ -164,12 +190,19 @@ void aslc_rt_percept_flip(const aslc_program *p, uint32_t predicate, uint32_t pr
 }
 
 void aslc_rt_add_initial_beliefs(const aslc_program *p) {
+  for (uint32_t k = 0; k < p->predicate_count; ++k) {
+    const aslc_predicate *d = &p->predicates[k];
+    if (d->groups) __builtin_memset(group_counts(d), 0, d->groups * sizeof(uint32_t));
+  }
   /* In reverse source order, each to the front: the base keeps source
-   * order, and the +b events come newest first (Jason's order). */
+   * order, and the +b events come newest first (Jason's order). A group's
+   * beliefs come in front of the later groups' (rt.h, aslc_rule). */
   for (uint32_t k = p->initial_belief_count; k-- > 0;) {
     const aslc_initial *b = &p->initial_beliefs[k];
     const aslc_predicate *d = &p->predicates[b->id];
     if (holds(d, b->args)) continue; /* stated twice: one belief, one event */
-    if (!insert_front(p, d, b->args) || !post_change(p, d, d->add_trigger, b->args, ASLC_NONE)) return;
+    if (!insert_front(p, d, b->args)) return;
+    if (b->group) group_counts(d)[b->group - 1]++;
+    if (!post_change(p, d, d->add_trigger, b->args, ASLC_NONE)) return;
   }
 }

@@ -26,6 +26,9 @@ int32_t aslc_rt_build_args(const aslc_program *p, const aslc_cell *args, uint32_
 /* One relation or `=` (no connectives), evaluated now (terms.c). */
 bool aslc_rt_relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars, aslc_trail *trail);
 
+/* Beliefs [from, to) of `predicate` are its group `group` (rt.h, aslc_rule). */
+void aslc_rt_belief_group(const aslc_program *p, uint32_t predicate, uint32_t group, uint32_t *from, uint32_t *to);
+
 /* Adds the initial beliefs and posts their events (beliefs.c). */
 void aslc_rt_add_initial_beliefs(const aslc_program *p);
 

@@ -117,8 +117,9 @@ typedef struct aslc_predicate {
   uint16_t capacity; /* beliefs held at most */
   uint16_t name;     /* atom */
   uint16_t add_trigger, remove_trigger; /* ASLC_NONE: no plan is relevant and no plan body makes the change */
-  uint16_t negated, pad;
-  uint32_t *store;   /* the count, then `capacity` beliefs of `cells` cells */
+  uint16_t negated;
+  uint16_t groups;   /* a predicate with rules: groups after the first (solver.c), counted after the beliefs */
+  uint32_t *store;   /* the count, then `capacity` beliefs of `cells` cells, then `groups` 32-bit counts */
 } aslc_predicate;
 
 typedef struct aslc_plan {
@@ -138,17 +139,26 @@ typedef struct aslc_site {
 /* An initial belief (a predicate) or goal (a trigger) with ground arguments. */
 typedef struct aslc_initial {
   uint32_t id;
-  uint32_t arg_count;
+  uint16_t arg_count;
+  uint16_t group; /* a belief: its group among its predicate's rules (aslc_rule), else 0 */
   const aslc_cell *args;
 } aslc_initial;
 
-/* A rule's clauses, in source order: clauses[first .. first + count). */
+/* A rule's clauses, in belief-base order: clauses[first .. first + count).
+ * As in Jason, a predicate's rules live in the belief base beside its
+ * beliefs: what is added at run time goes in front, initial beliefs and
+ * rules keep source order. So a predicate that also holds beliefs (its
+ * `predicate`) has its stored beliefs in groups among the clauses: group 0
+ * first (beliefs added at run time and initial beliefs before the first
+ * rule), then each run of initial beliefs that follows a rule. The store
+ * keeps them in that order, and counts the groups after the first. */
 typedef struct aslc_rule {
-  uint16_t arity, first, count, pad;
+  uint16_t arity, first, count;
+  uint16_t predicate; /* where its beliefs are stored, or ASLC_NONE */
 } aslc_rule;
 
 typedef struct aslc_clause {
-  const aslc_cell *head; /* the head's argument patterns */
+  const aslc_cell *head; /* the head's argument patterns; null: the stored beliefs of group `vars` */
   const aslc_cell *body; /* a query: ASLC_OP and/or/not/true/false, relations, ASLC_BELIEF, ASLC_CALL */
   uint32_t vars;         /* the clause's variables */
 } aslc_clause;

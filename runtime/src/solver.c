@@ -28,7 +28,7 @@ typedef struct node {
 enum choice_kind {
   CHOICE_TOP,    /* where a call from compiled code starts: no more solutions */
   CHOICE_BELIEF, /* the belief `goal` from index `alt` */
-  CHOICE_CLAUSE, /* the call `goal` from clause `alt` */
+  CHOICE_CLAUSE, /* the call `goal` from clause `alt` (stored beliefs: from belief `from`) */
   CHOICE_OR,     /* the right side `goal` of a `|` */
   CHOICE_NOT     /* the operand of a `not` failed: go on with `next` */
 };
@@ -39,7 +39,7 @@ typedef struct choice {
   uint32_t goal;
   uint16_t env, next;
   uint16_t cells, nodes, trail; /* the stack tops to go back to */
-  uint16_t pad2;
+  uint16_t from;
 } choice;
 
 _Static_assert(sizeof(node) == 16 && sizeof(choice) == 20, "the sizes analysis/Bounds.h assumes");
@@ -80,12 +80,13 @@ static bool push_node(machine *m, uint8_t kind, uint32_t goal, uint16_t env, uin
   return true;
 }
 
-static bool push_choice(machine *m, uint8_t kind, uint16_t alt, uint32_t goal, uint16_t env, uint16_t next) {
+static bool push_choice(machine *m, uint8_t kind, uint16_t alt, uint16_t from, uint32_t goal, uint16_t env, uint16_t next) {
   aslc_solver *s = m->s;
   if (s->choices >= m->p->solver_choices) return full(m);
   choice *c = &choices_of(m)[s->choices++];
   c->kind = kind;
   c->alt = alt;
+  c->from = from;
   c->goal = goal;
   c->env = env;
   c->next = next;
@@ -120,7 +121,8 @@ typedef struct goal {
   uint32_t at;  /* pool index */
   uint16_t env;
   uint16_t next;
-  uint16_t alt; /* the first belief or clause to try */
+  uint16_t alt;  /* the first belief or clause to try */
+  uint16_t from; /* a clause `alt` that is stored beliefs: the first of them to try */
 } goal;
 
 enum outcome { PROVED, FAILED, NEXT /* `*g` is the next goal */ };
@@ -135,8 +137,30 @@ static int prove_belief(machine *m, const goal *g) {
     aslc_trail local;
     local.count = 0;
     if (!aslc_rt_belief_match(p, e->value, i, e + 1, e->arity, env_vars(m, g->env), &local)) continue;
-    if (i + 1 < held && !push_choice(m, CHOICE_BELIEF, (uint16_t)(i + 1), g->at, g->env, g->next)) return FAILED;
+    if (i + 1 < held && !push_choice(m, CHOICE_BELIEF, (uint16_t)(i + 1), 0, g->at, g->env, g->next)) return FAILED;
     return keep(m, g->env, &local) ? PROVED : FAILED;
+  }
+  return FAILED;
+}
+
+/* Clause `c` of a call is the stored beliefs of a group: the first from
+ * `from` that unifies with the call answers it (rt.h, aslc_rule). */
+static int prove_stored(machine *m, const goal *g, const aslc_rule *rule, uint32_t c, uint32_t from) {
+  const aslc_program *p = m->p;
+  const aslc_cell *e = at(m, g->at);
+  uint32_t first, end;
+  aslc_rt_belief_group(p, rule->predicate, p->clauses[rule->first + c].vars, &first, &end);
+  /* Called from compiled code: its variables, on its trail (as exit_clause). */
+  bool caller = g->env == ASLC_NONE;
+  for (uint32_t i = from > first ? from : first; i < end; ++i) {
+    aslc_trail local;
+    local.count = 0;
+    if (!aslc_rt_belief_match(p, rule->predicate, i, e + 1, e->arity, env_vars(m, g->env), caller ? m->trail : &local)) {
+      continue;
+    }
+    bool more = i + 1 < end || c + 1 < rule->count;
+    if (more && !push_choice(m, CHOICE_CLAUSE, (uint16_t)c, (uint16_t)(i + 1), g->at, g->env, g->next)) return FAILED;
+    return caller || keep(m, g->env, &local) ? PROVED : FAILED;
   }
   return FAILED;
 }
@@ -150,8 +174,13 @@ static int prove_call(machine *m, goal *g) {
   aslc_cell args[ASLC_SCRATCH_CELLS];
   int32_t n = aslc_rt_build_args(p, e + 1, e->arity, env_vars(m, g->env), args, ASLC_SCRATCH_CELLS);
   if (n < 0) return FAILED; /* too large (faulted) or arithmetic on an unbound variable */
-  for (uint32_t c = g->alt; c < rule->count; ++c) {
+  for (uint32_t c = g->alt, from = g->from; c < rule->count; ++c, from = 0) {
     const aslc_clause *clause = &p->clauses[rule->first + c];
+    if (!clause->head) {
+      int stored = prove_stored(m, g, rule, c, from);
+      if (stored != FAILED || p->state->status != ASLC_RUNNING) return stored;
+      continue;
+    }
     uint16_t env = s->cells;
     if (env + clause->vars > p->solver_cells) {
       full(m);
@@ -164,7 +193,7 @@ static int prove_call(machine *m, goal *g) {
       if (p->state->status != ASLC_RUNNING) return FAILED;
       continue;
     }
-    if (c + 1 < rule->count && !push_choice(m, CHOICE_CLAUSE, (uint16_t)(c + 1), g->at, g->env, g->next)) return FAILED;
+    if (c + 1 < rule->count && !push_choice(m, CHOICE_CLAUSE, (uint16_t)(c + 1), 0, g->at, g->env, g->next)) return FAILED;
     s->cells = (uint16_t)(env + clause->vars);
     uint16_t exit;
     if (!keep(m, env, &local) || !push_node(m, NODE_EXIT, g->at, g->env, g->next, &exit)) return FAILED;
@@ -174,6 +203,7 @@ static int prove_call(machine *m, goal *g) {
     g->env = env;
     g->next = exit;
     g->alt = 0;
+    g->from = 0;
     return NEXT;
   }
   return FAILED;
@@ -229,6 +259,7 @@ static bool run(machine *m, goal g, bool backtrack) {
       g.env = c.env;
       g.next = c.next;
       g.alt = c.alt;
+      g.from = c.from;
       if (c.kind == CHOICE_NOT) outcome = PROVED;
     }
     if (outcome == NEXT) {
@@ -248,12 +279,12 @@ static bool run(machine *m, goal g, bool backtrack) {
               g.next = n;
               break;
             case ASLC_OP_OR:
-              if (!push_choice(m, CHOICE_OR, 0, index_of(m, lhs + lhs->size), g.env, g.next)) return false;
+              if (!push_choice(m, CHOICE_OR, 0, 0, index_of(m, lhs + lhs->size), g.env, g.next)) return false;
               g.at = index_of(m, lhs);
               break;
             case ASLC_OP_NOT: {
               uint16_t mark = s->choices;
-              if (!push_choice(m, CHOICE_NOT, 0, 0, g.env, g.next) || !push_node(m, NODE_NOT, 0, g.env, ASLC_NONE, &n)) {
+              if (!push_choice(m, CHOICE_NOT, 0, 0, 0, g.env, g.next) || !push_node(m, NODE_NOT, 0, g.env, ASLC_NONE, &n)) {
                 return false;
               }
               nodes_of(m)[n].aux = mark;
@@ -271,6 +302,7 @@ static bool run(machine *m, goal g, bool backtrack) {
         default: outcome = FAILED;
       }
       g.alt = 0;
+      g.from = 0;
     }
     if (outcome == FAILED) {
       backtrack = true;
@@ -286,6 +318,7 @@ static bool run(machine *m, goal g, bool backtrack) {
         g.env = n.env;
         g.next = n.next;
         g.alt = 0;
+        g.from = 0;
         break;
       }
       if (n.kind == NODE_NOT) {
@@ -321,13 +354,13 @@ void aslc_rt_solver_cut(const aslc_program *p, uint32_t mark) {
 
 uint32_t aslc_rt_rule_first(const aslc_program *p, const aslc_cell *call, aslc_cell *vars, aslc_trail *trail) {
   machine m = machine_of(p, vars, trail);
-  if (!push_choice(&m, CHOICE_TOP, 0, 0, ASLC_NONE, ASLC_NONE)) return false;
-  goal g = {index_of(&m, call), ASLC_NONE, ASLC_NONE, 0};
+  if (!push_choice(&m, CHOICE_TOP, 0, 0, 0, ASLC_NONE, ASLC_NONE)) return false;
+  goal g = {index_of(&m, call), ASLC_NONE, ASLC_NONE, 0, 0};
   return run(&m, g, false);
 }
 
 uint32_t aslc_rt_rule_next(const aslc_program *p, aslc_cell *vars, aslc_trail *trail) {
   machine m = machine_of(p, vars, trail);
-  goal none = {0, ASLC_NONE, ASLC_NONE, 0};
+  goal none = {0, ASLC_NONE, ASLC_NONE, 0, 0};
   return run(&m, none, true);
 }

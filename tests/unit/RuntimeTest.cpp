@@ -254,11 +254,11 @@ class Runtime : public ::testing::Test {
   // without arguments (never null), as in generated code.
   void initialBelief(uint32_t pred, Cells args, uint32_t count) {
     initialArgs.push_back(args.empty() ? Free() : std::move(args));
-    initialBeliefs.push_back(aslc_initial{pred, count, nullptr});
+    initialBeliefs.push_back(aslc_initial{pred, static_cast<uint16_t>(count), 0, nullptr});
   }
   void initialGoal(uint32_t goal, Cells args = {}, uint32_t count = 0) {
     initialArgs.push_back(args.empty() ? Free() : std::move(args));
-    initialGoals.push_back(aslc_initial{goal, count, nullptr});
+    initialGoals.push_back(aslc_initial{goal, static_cast<uint16_t>(count), 0, nullptr});
   }
 
   // ---- storage
@@ -286,7 +286,8 @@ class Runtime : public ::testing::Test {
     prog.run_queue = static_cast<uint16_t*>(region((2 * uint64_t{intentionCapacity} + 3) / 4 * 4, "the run queue"));
     prog.intentions = static_cast<uint8_t*>(region(intentionCapacity * (4 + stackCapacity * frame), "the intentions"));
     for (aslc_predicate& d : predicates) {
-      d.store = d.capacity ? static_cast<uint32_t*>(region(4 + uint64_t{d.capacity} * d.cells * 8, "a belief store"))
+      d.store = d.capacity ? static_cast<uint32_t*>(region(4 + uint64_t{d.capacity} * d.cells * 8 + 4 * uint64_t{d.groups},
+                                                           "a belief store"))
                            : nullptr;
     }
     prog.event_capacity = eventCapacity;
@@ -1995,6 +1996,7 @@ class RuntimeRules : public Runtime {
   std::vector<aslc_rule> rules;
   std::vector<aslc_clause> clauses;
   std::vector<std::pair<uint32_t, uint32_t>> clauseAt;  // head and body offsets in the pool
+  std::vector<bool> storedAt;                           // per clause: stored beliefs (no head, no body)
 
   void SetUp() override {
     Runtime::SetUp();
@@ -2010,13 +2012,21 @@ class RuntimeRules : public Runtime {
     return at;
   }
   // A rule; the clause() calls after it add its clauses in order.
-  uint32_t rule(uint16_t arity) {
-    rules.push_back(aslc_rule{arity, static_cast<uint16_t>(clauseAt.size()), 0, 0});
+  uint32_t rule(uint16_t arity, uint16_t beliefs = ASLC_NONE) {
+    rules.push_back(aslc_rule{arity, static_cast<uint16_t>(clauseAt.size()), 0, beliefs});
     return static_cast<uint32_t>(rules.size() - 1);
   }
   void clause(const Cells& headArgs, const Cells& body, uint32_t variables) {
     clauseAt.emplace_back(put(headArgs), put(body));
+    storedAt.push_back(false);
     clauses.push_back(aslc_clause{nullptr, nullptr, variables});
+    rules.back().count++;
+  }
+  // The stored beliefs of `group` of the rule's predicate, as its next clause.
+  void stored(uint32_t group) {
+    clauseAt.emplace_back(0, 0);
+    storedAt.push_back(true);
+    clauses.push_back(aslc_clause{nullptr, nullptr, group});
     rules.back().count++;
   }
   void edges(std::initializer_list<std::pair<uint32_t, uint32_t>> list) {
@@ -2025,6 +2035,7 @@ class RuntimeRules : public Runtime {
   // Once every pattern is in the pool (it does not move after this).
   void begin() {
     for (std::size_t k = 0; k < clauses.size(); ++k) {
+      if (storedAt[k]) continue;
       clauses[k].head = &pool[clauseAt[k].first];
       clauses[k].body = &pool[clauseAt[k].second];
     }
@@ -2151,6 +2162,77 @@ TEST_F(RuntimeRules, AnswerThatAliasesTwoVariablesFaultsUnsupported) {
   EXPECT_TRUE(g_hooks.faults.empty());
   EXPECT_TRUE(solutions(open, {0, 1}).empty());
   EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_UNSUPPORTED});
+}
+
+// seen/1 as Jason's belief base holds it after
+//   seen(a). seen(X) :- X = f. seen(b). seen(g). seen(c).
+// (the last a rule with head g and no body): its candidates in belief-base
+// order are group 0 [a], the first rule, group 1 [b], the second rule, group
+// 2 [c]. A belief added at run time goes in front of everything; removing
+// a belief of a later group leaves the rules where they were; a belief
+// added again goes to the front, not back to its group.
+TEST_F(RuntimeRules, StoredBeliefsSitAmongTheClausesInBeliefBaseOrder) {
+  uint32_t seen = predicate(kQ, 1, 1, 6, kNoTrigger, kNoTrigger);
+  predicates[seen].groups = 2;
+  initialBelief(seen, Atom(kA), 1);
+  initialBelief(seen, Atom(kB), 1);
+  initialBelief(seen, Atom(kC), 1);
+  initialBeliefs[1].group = 1;
+  initialBeliefs[2].group = 2;
+  uint32_t r = rule(1, static_cast<uint16_t>(seen));
+  stored(0);
+  clause(Var(0), Op(ASLC_OP_UNIFY, Var(0), Atom(kF)), 1);
+  stored(1);
+  clause(Atom(kG), True(), 0);
+  stored(2);
+  uint32_t query = put(Call(r, {Var(0)}));
+  uint32_t b = put(Atom(kB)), c = put(Atom(kC)), h = put(Atom(kH));
+  begin();
+  using V = std::vector<std::string>;
+  EXPECT_EQ(solutions(query, {0}), (V{"a", "f", "b", "g", "c"}));
+  aslc_rt_add_belief(&prog, seen, &pool[h], 1, vars, ASLC_NONE);
+  EXPECT_EQ(solutions(query, {0}), (V{"h", "a", "f", "b", "g", "c"}));
+  aslc_rt_remove_belief(&prog, seen, &pool[b], 1, vars, ASLC_NONE);
+  EXPECT_EQ(solutions(query, {0}), (V{"h", "a", "f", "g", "c"}));
+  aslc_rt_remove_belief(&prog, seen, &pool[c], 1, vars, ASLC_NONE);
+  EXPECT_EQ(solutions(query, {0}), (V{"h", "a", "f", "g"}));
+  aslc_rt_add_belief(&prog, seen, &pool[b], 1, vars, ASLC_NONE);
+  EXPECT_EQ(solutions(query, {0}), (V{"b", "h", "a", "f", "g"}));
+  EXPECT_TRUE(g_hooks.faults.empty());
+}
+
+// Removing never touches a rule: -seen(f) finds no stored f (f is only
+// derived) and changes nothing. A call with its argument bound tries the
+// stored beliefs and the clauses alike.
+TEST_F(RuntimeRules, RemovingADerivedBeliefChangesNothing) {
+  uint32_t seen = predicate(kQ, 1, 1, 4, kNoTrigger, kNoTrigger);
+  initialBelief(seen, Atom(kA), 1);
+  uint32_t r = rule(1, static_cast<uint16_t>(seen));
+  stored(0);
+  clause(Var(0), Op(ASLC_OP_UNIFY, Var(0), Atom(kF)), 1);
+  uint32_t query = put(Call(r, {Var(0)}));
+  uint32_t f = put(Atom(kF));
+  uint32_t askF = put(Call(r, {Atom(kF)}));
+  uint32_t askA = put(Call(r, {Atom(kA)}));
+  begin();
+  EXPECT_EQ(aslc_rt_remove_belief(&prog, seen, &pool[f], 1, vars, ASLC_NONE), uint32_t{ASLC_CONTINUE});
+  EXPECT_EQ(solutions(query, {0}), (std::vector<std::string>{"a", "f"}));
+  EXPECT_EQ(solutions(askF, {}).size(), 1u);
+  EXPECT_EQ(solutions(askA, {}).size(), 1u);
+}
+
+// A predicate without arguments: flag. flag :- true. has two solutions,
+// the stored one first, as a `for` over it in Jason runs twice.
+TEST_F(RuntimeRules, ArgumentlessPredicateAnswersFromBeliefAndRule) {
+  uint32_t flag = predicate(kP, 0, 0, 1, kNoTrigger, kNoTrigger);
+  uint32_t r = rule(0, static_cast<uint16_t>(flag));
+  stored(0);
+  clause({}, True(), 0);
+  uint32_t query = put(Call(r, {}));
+  begin();
+  EXPECT_EQ(solutions(query, {}).size(), 1u);
+  aslc_rt_add_belief(&prog, flag, nullptr, 0, vars, ASLC_NONE);
+  EXPECT_EQ(solutions(query, {}).size(), 2u);
 }
 
 }  // namespace
