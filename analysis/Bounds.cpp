@@ -261,7 +261,8 @@ void sizeMemory(Bounds& b) {
   }
   for (const BeliefBound& belief : b.beliefs) {
     if (belief.count == 0) continue;
-    b.ram.push_back({"beliefs " + belief.signature.str(), belief.count, beliefSlotBytes(belief.cellsEach), kBeliefCountBytes});
+    b.ram.push_back({"beliefs " + belief.signature.str(), belief.count, beliefSlotBytes(belief.cellsEach),
+                     kBeliefCountBytes + belief.groups * kBeliefGroupBytes});
   }
   b.ramBytes = 0;
   for (const StructureSize& s : b.ram) b.ramBytes += s.bytes();
@@ -416,7 +417,12 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   }
 
   b.beliefs = boundBeliefs(program, declarations, percepts, widths, sources, diags, b.complete);
-  for (const BeliefBound& belief : b.beliefs) b.beliefsTotal += belief.count;
+  BeliefOrder order = beliefOrder(program.agent());
+  for (BeliefBound& belief : b.beliefs) {
+    b.beliefsTotal += belief.count;
+    auto groups = order.groups.find(belief.signature);
+    if (groups != order.groups.end() && belief.count > 0) belief.groups = groups->second;
+  }
   // A frame also keeps the solutions of its plan's `for` loops, which the
   // belief bounds bound.
   for (const PlanCode& plan : code) {

@@ -40,6 +40,9 @@ constexpr std::uint64_t runQueueBytes(std::uint64_t intentions) {
   return (2 * intentions + kAlignment - 1) / kAlignment * kAlignment;
 }
 constexpr std::uint64_t beliefSlotBytes(std::uint64_t cells) { return cells * kCellBytes; }
+// A predicate with rules counts its initial beliefs in each group after
+// the first (analysis/Rules.h, BeliefOrder), 32 bits each, after its beliefs.
+inline constexpr std::uint64_t kBeliefGroupBytes = 4;
 // The rule solver (runtime/src/solver.c): its stack tops, then the clauses'
 // variables, the goals to prove, the choice points and a 16-bit trail entry
 // per variable cell. None without rules.
@@ -56,6 +59,7 @@ struct BeliefBound {
   Signature signature;
   unsigned count = 0;      // most instances held at once
   unsigned cellsEach = 0;  // term storage per instance
+  unsigned groups = 0;     // its store's group counts (BeliefOrder::groups)
   std::string why;         // how the count was found
   bool percept = false;
 };

@@ -14,7 +14,8 @@ using namespace ast;
 namespace {
 
 // The most solutions a query has: a belief literal one per belief held, a
-// conjunction the product, a disjunction the sum. Unknown (nullopt) through
+// rule the sum over its clauses and beliefs, a conjunction the product, a
+// disjunction the sum. Unknown (nullopt) through
 // recursive rules or beyond kMaxForSolutions.
 class Counter {
  public:
@@ -37,7 +38,7 @@ class Counter {
     auto rule = rules_.find(*sig);
     if (rule == rules_.end()) return l->args.empty() ? 1 : held_[*sig];
     if (!active_.insert(*sig).second) return std::nullopt;  // recursion
-    std::uint64_t sum = 0;
+    std::uint64_t sum = held_[*sig];  // its stored beliefs, beside its rules
     for (std::size_t k : rule->second) {
       const Rule& r = agent_.rules[k];
       auto n = r.body ? solutions(*r.body) : std::optional<std::uint64_t>{1};

@@ -1,7 +1,9 @@
 #include "analysis/Rules.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <set>
+#include <utility>
 
 #include "frontend/AstWalk.h"
 
@@ -15,6 +17,40 @@ std::map<Signature, std::vector<std::size_t>> rulesOf(const Agent& agent) {
     if (auto sig = signatureOf(*agent.rules[k].head)) rules[*sig].push_back(k);
   }
   return rules;
+}
+
+BeliefOrder beliefOrder(const Agent& agent) {
+  BeliefOrder order;
+  order.groupOf.assign(agent.beliefs.size(), 0);
+  auto rules = rulesOf(agent);
+  // A predicate's beliefs and rules by source position (one file per agent).
+  std::map<Signature, std::vector<std::pair<std::uint32_t, Candidate>>> items;
+  for (const auto& [sig, clauses] : rules) {
+    for (std::size_t k : clauses) items[sig].push_back({agent.rules[k].range.begin, {false, k}});
+  }
+  for (std::size_t k = 0; k < agent.beliefs.size(); ++k) {
+    auto sig = signatureOf(*agent.beliefs[k].literal);
+    if (sig && rules.contains(*sig)) items[*sig].push_back({agent.beliefs[k].range.begin, {true, k}});
+  }
+  for (auto& [sig, list] : items) {
+    std::stable_sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Candidate>& out = order.candidates[sig];
+    out.push_back({true, 0});
+    unsigned group = 0;
+    bool afterRule = false;
+    for (const auto& [at, item] : list) {
+      if (!item.stored) {
+        out.push_back(item);
+        afterRule = true;
+        continue;
+      }
+      if (afterRule) out.push_back({true, ++group});
+      afterRule = false;
+      order.groupOf[item.index] = group;
+    }
+    if (group > 0) order.groups[sig] = group;
+  }
+  return order;
 }
 
 namespace {

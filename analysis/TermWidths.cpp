@@ -142,7 +142,7 @@ class Collector : public BindingVisitor {
       case FormulaKind::AddBeliefNewFocus:
       case FormulaKind::ReplaceBelief: use(Flow::Belief, *t, true, bound); return;
       case FormulaKind::RemoveBelief:
-      case FormulaKind::RemoveBeliefNewFocus: use(Flow::Belief, *t, false, bound); return;
+      case FormulaKind::RemoveBeliefNewFocus: use(Flow::Belief, *t, false, bound, true); return;
       case FormulaKind::Constraint: condition(*t, bound); return;
       case FormulaKind::Action:
         if (const auto* l = t->as<Literal>(); l && l->isInternalAction()) {
@@ -154,11 +154,15 @@ class Collector : public BindingVisitor {
   }
 
  private:
-  void use(Flow flow, const Term& term, bool writes, const Names& bound) {
+  // A query of a predicate with rules meets its rules' answers and its
+  // stored beliefs; a change (`storedOnly`: a removal) only the beliefs.
+  void use(Flow flow, const Term& term, bool writes, const Names& bound, bool storedOnly = false) {
     const auto* l = term.as<Literal>();
     if (!l || l->isInternalAction()) return;
     if (auto sig = signatureOf(*l)) {
-      if (flow == Flow::Belief && rules_.contains(*sig)) flow = Flow::Rule;
+      if (flow == Flow::Belief && !writes && !storedOnly && rules_.contains(*sig)) {
+        uses.push_back({{Flow::Rule, *sig}, l, plan_, false, bound});
+      }
       uses.push_back({{flow, *sig}, l, plan_, writes, bound});
     }
   }

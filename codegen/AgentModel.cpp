@@ -78,7 +78,7 @@ class Lowerer {
       model_.triggers[t].plans.push_back(static_cast<std::uint16_t>(model_.plans.size()));
       model_.plans.push_back(lowerPlan(agent.plans[i], i, *key, t));
     }
-    for (const Belief& b : agent.beliefs) lowerInitialBelief(b);
+    for (std::size_t k = 0; k < agent.beliefs.size(); ++k) lowerInitialBelief(agent.beliefs[k], order_.groupOf[k]);
     for (const InitialGoal& g : agent.initialGoals) {
       auto sig = signatureOf(*g.literal);
       if (!sig) continue;
@@ -143,6 +143,7 @@ class Lowerer {
       if (b.signature == signature) {
         p.capacity = b.count;
         p.cells = b.cellsEach;
+        p.groups = b.groups;
       }
     }
     p.percept = program_.percept(signature);
@@ -296,12 +297,13 @@ class Lowerer {
     return ref;
   }
 
-  void lowerInitialBelief(const Belief& b) {
+  void lowerInitialBelief(const Belief& b, unsigned group) {
     auto sig = signatureOf(*b.literal);
     if (!sig) return;
     InitialModel initial;
     initial.id = predicate(*sig);
     initial.args = groundArgs(*b.literal, "an initial belief");
+    initial.group = static_cast<std::uint16_t>(group);
     model_.initialBeliefs.push_back(initial);
   }
 
@@ -354,25 +356,35 @@ class Lowerer {
   // ------------------------------------------------------------ rules
 
   // Numbers every rule predicate first (bodies call each other), then
-  // lowers the clauses, each rule's in source order.
+  // lowers the clauses, each rule's in belief-base order: a predicate that
+  // can hold beliefs has its stored beliefs among them.
   void lowerRules() {
     const Agent& agent = program_.agent();
-    auto byPredicate = analysis::rulesOf(agent);
-    std::set<Signature> believed;
-    for (const analysis::BeliefBound& b : bounds_.beliefs) {
-      if (b.count > 0) believed.insert(b.signature);
-    }
-    for (const auto& [sig, clauses] : byPredicate) {
-      if (believed.contains(sig)) {
-        unsupported(agent.rules[clauses.front()].range, "a rule for the belief '" + sig.str() + "'",
-                    "a predicate is either rules or beliefs");
-      }
+    for (const auto& [sig, candidates] : order_.candidates) {
       rules_.emplace(sig, static_cast<std::uint32_t>(model_.rules.size()));
-      model_.rules.push_back({sig, 0, 0});
+      RuleModel rule{sig, 0, 0, kNone};
+      if (auto it = predicates_.find(sig); it != predicates_.end()) {
+        rule.predicate = static_cast<std::uint16_t>(it->second);
+        const PredicateModel& p = model_.predicates[it->second];
+        if (p.percept && p.groups > 0) {
+          unsupported(agent.rules[candidates[1].index].range,
+                      "initial beliefs after a rule for the percept '" + sig.str() + "'",
+                      "a percept's beliefs come from the environment");
+        }
+      }
+      model_.rules.push_back(rule);
     }
     for (RuleModel& rule : model_.rules) {
       rule.first = static_cast<std::uint16_t>(model_.clauses.size());
-      for (std::size_t k : byPredicate.at(rule.signature)) model_.clauses.push_back(lowerClause(agent.rules[k]));
+      for (const analysis::Candidate& c : order_.candidates.at(rule.signature)) {
+        if (!c.stored) {
+          model_.clauses.push_back(lowerClause(agent.rules[c.index]));
+        } else if (rule.predicate != kNone) {
+          ClauseModel stored;
+          stored.storedGroup = static_cast<unsigned>(c.index);
+          model_.clauses.push_back(stored);
+        }
+      }
       rule.count = static_cast<std::uint16_t>(model_.clauses.size() - rule.first);
     }
   }
@@ -618,6 +630,7 @@ class Lowerer {
   std::map<TriggerKey, std::uint16_t> triggers_;
   std::map<Signature, std::uint32_t> predicates_;
   std::map<Signature, std::uint32_t> rules_;  // rule predicates: their index in model_.rules
+  analysis::BeliefOrder order_ = analysis::beliefOrder(program_.agent());
   std::map<std::string, std::uint32_t> firstUse_;  // the plan's variables: where each first occurs
   std::vector<analysis::ForLoop> loops_;           // the plan's `for` loops
   std::set<Signature> changedByBody_;              // predicates a plan body adds or removes
@@ -667,7 +680,8 @@ StorageSizes storageSizes(const AgentModel& m) {
   s.intentions = m.intentionCapacity * intentionSlotBytes(m.stackCapacity, m.frameCells);
   s.solver = solverBytes(m.solver.cells, m.solver.nodes, m.solver.choices);
   for (const PredicateModel& p : m.predicates) {
-    s.beliefs.push_back(p.capacity ? kBeliefCountBytes + p.capacity * beliefSlotBytes(p.cells) : 0);
+    s.beliefs.push_back(p.capacity ? kBeliefCountBytes + p.capacity * beliefSlotBytes(p.cells) + p.groups * kBeliefGroupBytes
+                                   : 0);
   }
   return s;
 }

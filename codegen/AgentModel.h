@@ -47,6 +47,7 @@ struct PredicateModel {
   Signature signature;  // `~b` keeps its tilde
   unsigned cells = 0;     // per belief
   unsigned capacity = 0;  // from the bounds
+  unsigned groups = 0;    // a predicate with rules: its store's group counts (analysis::BeliefOrder)
   std::uint16_t addTrigger = kNone, removeTrigger = kNone;
   std::uint32_t nameAtom = 0;
   const InterfaceDecl* percept = nullptr;  // polled in the belief update
@@ -61,18 +62,22 @@ struct TriggerModel {
   std::vector<std::uint16_t> plans;  // model plan indices, source order
 };
 
-// A rule predicate: its clauses are clauses[first .. first + count).
+// A rule predicate: its clauses are clauses[first .. first + count), in
+// belief-base order with its stored beliefs among them (runtime/src/rt.h).
 struct RuleModel {
   Signature signature;
   std::uint16_t first = 0, count = 0;
+  std::uint16_t predicate = kNone;  // where its beliefs are stored, if it can hold any
 };
 
 // A clause as the runtime's solver runs it: its head's arguments and its
-// body, a goal pattern (kBelief, kCall and kOp cells) over its own variables.
+// body, a goal pattern (kBelief, kCall and kOp cells) over its own variables;
+// or the predicate's stored beliefs of one group.
 struct ClauseModel {
   PatternRef head;
   PatternRef body;
   unsigned variables = 0;
+  std::optional<unsigned> storedGroup;
 };
 
 // A context, an `if`/`while` condition or a test goal, compiled to a search.
@@ -125,6 +130,7 @@ struct PlanModel {
 struct InitialModel {
   std::uint32_t id = 0;  // predicate (belief) or trigger (goal)
   PatternRef args;
+  std::uint16_t group = 0;  // a belief of a predicate with rules: its group
 };
 
 struct AgentModel {

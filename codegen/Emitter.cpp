@@ -666,7 +666,7 @@ class Emitter {
     auto* predicateTy = StructType::create(c_, {i16_, i16_, i16_, i16_, i16_, i16_, i16_, i16_, ptr_}, "aslc_predicate");
     auto* triggerTy = StructType::create(c_, {i16_, i16_, i16_, i16_}, "aslc_trigger");
     auto* planTy = StructType::create(c_, {i16_, i16_, ptr_, i32_}, "aslc_plan");
-    auto* initialTy = StructType::create(c_, {i32_, i32_, ptr_}, "aslc_initial");
+    auto* initialTy = StructType::create(c_, {i32_, i16_, i16_, ptr_}, "aslc_initial");
     auto* ruleTy = StructType::create(c_, {i16_, i16_, i16_, i16_}, "aslc_rule");
     auto* clauseTy = StructType::create(c_, {ptr_, ptr_, i32_}, "aslc_clause");
     auto* siteTy = StructType::create(c_, {ptr_, i32_}, "aslc_site");
@@ -677,7 +677,7 @@ class Emitter {
       bool negated = !p.signature.name.empty() && p.signature.name[0] == '~';
       predicates.push_back(ConstantStruct::get(
           predicateTy, {u16(p.signature.arity), u16(p.cells), u16(p.capacity), u16(p.nameAtom), u16(p.addTrigger),
-                        u16(p.removeTrigger), u16(negated), u16(0), orNull(beliefStores_[k])}));
+                        u16(p.removeTrigger), u16(negated), u16(p.groups), orNull(beliefStores_[k])}));
     }
     std::vector<Constant*> triggers;
     for (const TriggerModel& t : m_.triggers) {
@@ -690,15 +690,20 @@ class Emitter {
     }
     auto initials = [&](const std::vector<InitialModel>& list) {
       std::vector<Constant*> out;
-      for (const InitialModel& i : list) out.push_back(ConstantStruct::get(initialTy, {u32(i.id), u32(i.args.count), patternPtr(i.args)}));
+      for (const InitialModel& i : list) {
+        out.push_back(ConstantStruct::get(initialTy, {u32(i.id), u16(i.args.count), u16(i.group), patternPtr(i.args)}));
+      }
       return out;
     };
     std::vector<Constant*> rules, clauses;
     for (const RuleModel& r : m_.rules) {
-      rules.push_back(ConstantStruct::get(ruleTy, {u16(r.signature.arity), u16(r.first), u16(r.count), u16(0)}));
+      rules.push_back(ConstantStruct::get(ruleTy, {u16(r.signature.arity), u16(r.first), u16(r.count), u16(r.predicate)}));
     }
     for (const ClauseModel& c : m_.clauses) {
-      clauses.push_back(ConstantStruct::get(clauseTy, {patternPtr(c.head), patternPtr(c.body), u32(c.variables)}));
+      // Stored beliefs: no head, and the group where the variables go.
+      Constant* none = ConstantPointerNull::get(ptr_);
+      clauses.push_back(c.storedGroup ? ConstantStruct::get(clauseTy, {none, none, u32(*c.storedGroup)})
+                                      : ConstantStruct::get(clauseTy, {patternPtr(c.head), patternPtr(c.body), u32(c.variables)}));
     }
     std::vector<Constant*> sites;
     for (const PatternRef& site : m_.sites) sites.push_back(ConstantStruct::get(siteTy, {patternPtr(site), u32(site.count)}));

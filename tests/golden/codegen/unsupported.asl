@@ -1,7 +1,7 @@
 // Constructs inside the profile that code generation does not compile yet:
-// each is an error naming the construct, never a silent change. (Rules and
-// `for` loops and test-goal plans compile: they are here to show they are
-// no error.)
+// each is an error naming the construct, never a silent change. (Rules,
+// also beside beliefs of the same predicate, `for` loops and test-goal
+// plans compile: they are here to show they are no error.)
 near(X) :- X < 3.
 seen(1)[source(self)].
 // expected-error@-1:1 {{an annotated belief is not compiled yet: annotations are not compiled yet}}
@@ -13,7 +13,6 @@ seen(1)[source(self)].
 // expected-warning@-1:1 {{this plan can never run: nothing posts '+!g/1'}}
 seen(2).
 seen(Y) :- Y > 2.
-// expected-error@-1:1 {{a rule for the belief 'seen/1' is not compiled yet: a predicate is either rules or beliefs}}
 // A loop keeps one cell per variable and solution: 'P' can hold p(1, 2).
 pos(p(1, 2)).
 +!loop <- for (pos(P)) { .print(P) }.
