@@ -262,7 +262,8 @@ void sizeMemory(Bounds& b) {
   }
   for (const BeliefBound& belief : b.beliefs) {
     if (belief.count == 0) continue;
-    b.ram.push_back({"beliefs " + belief.signature.str(), belief.count, beliefSlotBytes(belief.cellsEach), kBeliefCountBytes});
+    b.ram.push_back({"beliefs " + belief.signature.str(), belief.count, beliefSlotBytes(belief.cellsEach),
+                     kBeliefCountBytes + belief.groups * kBeliefGroupBytes});
   }
   b.ramBytes = 0;
   for (const StructureSize& s : b.ram) b.ramBytes += s.bytes();
@@ -419,7 +420,12 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   }
 
   b.beliefs = boundBeliefs(program, declarations, percepts, widths, sources, diags, b.complete);
-  for (const BeliefBound& belief : b.beliefs) b.beliefsTotal += belief.count;
+  BeliefOrder order = beliefOrder(program.agent());
+  for (BeliefBound& belief : b.beliefs) {
+    b.beliefsTotal += belief.count;
+    auto groups = order.groups.find(belief.signature);
+    if (groups != order.groups.end() && belief.count > 0) belief.groups = groups->second;
+  }
   // A belief event of an annotated predicate carries the belief's cells.
   for (const auto& [sig, cells] : storedAnnotations(program.agent())) {
     for (const BeliefBound& belief : b.beliefs) {

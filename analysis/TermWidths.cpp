@@ -242,7 +242,7 @@ class Collector : public BindingVisitor {
       case FormulaKind::AddBeliefNewFocus:
       case FormulaKind::ReplaceBelief: use(Flow::Belief, *t, true, bound); return;
       case FormulaKind::RemoveBelief:
-      case FormulaKind::RemoveBeliefNewFocus: use(Flow::Belief, *t, false, bound); return;
+      case FormulaKind::RemoveBeliefNewFocus: use(Flow::Belief, *t, false, bound, true); return;
       case FormulaKind::Constraint: conditionParts(*t, bound); return;
       case FormulaKind::Action:
         if (const auto* l = t->as<Literal>(); l && l->isInternalAction()) {
@@ -253,13 +253,16 @@ class Collector : public BindingVisitor {
     }
   }
 
-  void use(Flow flow, const Term& term, bool writes, const Names& bound) {
+  // A query of a predicate with rules meets its rules' answers (and its
+  // heads meet the query's arguments) and its stored beliefs; a change
+  // (`storedOnly`: a removal) only the beliefs.
+  void use(Flow flow, const Term& term, bool writes, const Names& bound, bool storedOnly = false) {
     const auto* l = term.as<Literal>();
     if (!l || l->isInternalAction()) return;
     if (auto sig = signatureOf(*l)) {
-      if (flow == Flow::Belief && rules_.contains(*sig)) {
-        flow = Flow::Rule;
-        uses.push_back({{Flow::RuleCall, *sig}, l, plan_, true, bound, seen_});  // what the heads meet
+      if (flow == Flow::Belief && !writes && !storedOnly && rules_.contains(*sig)) {
+        uses.push_back({{Flow::RuleCall, *sig}, l, plan_, true, bound, seen_});
+        uses.push_back({{Flow::Rule, *sig}, l, plan_, false, bound, std::nullopt});
       }
       uses.push_back({{flow, *sig}, l, plan_, writes, bound, writes ? std::optional<Names>(seen_) : std::nullopt});
     }

@@ -41,6 +41,9 @@ int32_t aslc_rt_annotations_merge(const aslc_program *p, aslc_cell *list, uint32
 bool aslc_rt_annotations_remove(const aslc_program *p, aslc_cell *list, const aslc_cell *removals);
 bool aslc_rt_annotations_sourced(const aslc_program *p, const aslc_cell *list);
 
+/* Beliefs [from, to) of `predicate` are its group `group` (rt.h, aslc_rule). */
+void aslc_rt_belief_group(const aslc_program *p, uint32_t predicate, uint32_t group, uint32_t *from, uint32_t *to);
+
 /* Adds the initial beliefs and posts their events (beliefs.c). */
 void aslc_rt_add_initial_beliefs(const aslc_program *p);
 

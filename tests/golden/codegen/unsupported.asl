@@ -1,7 +1,7 @@
 // Constructs inside the profile that code generation does not compile yet:
-// each is an error naming the construct, never a silent change. (Rules and
-// `for` loops, test-goal plans and annotated beliefs compile: they are here
-// to show they are no error.)
+// each is an error naming the construct, never a silent change. (Rules,
+// also beside beliefs of the same predicate, `for` loops, test-goal plans
+// and annotated beliefs compile: they are here to show they are no error.)
 near(X) :- X < 3.
 seen(1)[source(self)].
 !start.
@@ -12,7 +12,6 @@ seen(1)[source(self)].
 // expected-warning@-1:1 {{this plan can never run: nothing posts '+!g/1'}}
 seen(2).
 seen(Y) :- Y > 2.
-// expected-error@-1:1 {{a rule for the belief 'seen/1' is not compiled yet: a predicate is either rules or beliefs}}
 // A loop keeps one cell per variable and solution: 'P' can hold p(1, 2).
 pos(p(1, 2)).
 +!loop <- for (pos(P)) { .print(P) }.
