@@ -71,20 +71,54 @@ void forEachFor(const Body& body, Fn&& fn) {
   }
 }
 
+// Every variable of `body` outside its `for` loops, nested bodies included.
+template <typename Fn>
+void outsideLoops(const Body& body, Fn&& fn) {
+  for (const Formula& f : body.formulas) {
+    if (f.kind == FormulaKind::For) continue;
+    if (f.term) forEachVariable(*f.term, fn);
+    for (const ConditionalBody& branch : f.branches) {
+      forEachVariable(*branch.condition, fn);
+      outsideLoops(branch.body, fn);
+    }
+    if (f.elseBody) outsideLoops(*f.elseBody, fn);
+    for (const Formula& operand : f.operands) {
+      if (operand.term) forEachVariable(*operand.term, fn);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<ForLoop> forLoops(const Plan& plan, std::size_t variables, const Program& program,
                               const std::vector<BeliefBound>& beliefs) {
   std::vector<ForLoop> loops;
   if (!plan.body) return loops;
+  // Where each variable first occurs outside the `for` loops: a loop
+  // unbinds its variables when it ends (Jason restores the bindings from
+  // before it), so one used only by earlier loops is this loop's own too.
   std::map<std::string, std::uint32_t> firstUse;
   auto add = [&](const std::string& name, SourceRange range) { firstUse.emplace(name, range.begin); };
   forEachVariable(*plan.trigger.literal, add);
   if (plan.context) forEachVariable(*plan.context, add);
-  forEachVariable(*plan.body, add);
+  outsideLoops(*plan.body, add);
+  std::vector<const Formula*> all;
+  forEachFor(*plan.body, [&](const Formula& f) { all.push_back(&f); });
   Counter counter(program, beliefs);
   auto offset = static_cast<unsigned>(variables);
   forEachFor(*plan.body, [&](const Formula& f) {
+    // Bound before the loop: used before it outside the loops, or earlier in
+    // a loop around it.
+    std::set<std::string> before;
+    for (const auto& [name, at] : firstUse) {
+      if (at < f.range.begin) before.insert(name);
+    }
+    for (const Formula* outer : all) {
+      if (outer == &f || outer->range.begin > f.range.begin || outer->range.end < f.range.end) continue;
+      forEachVariable(*outer, [&](const std::string& name, SourceRange range) {
+        if (range.begin < f.range.begin) before.insert(name);
+      });
+    }
     const Term* query = f.branches.empty() ? nullptr : f.branches.front().condition.get();
     if (!query) return;
     ForLoop loop;
@@ -94,7 +128,7 @@ std::vector<ForLoop> forLoops(const Plan& plan, std::size_t variables, const Pro
     loop.capacity = n ? static_cast<unsigned>(*n) : kForSolutions;
     std::set<std::string> locals, stored;
     forEachVariable(f, [&](const std::string& name, SourceRange) {
-      if (!(firstUse.at(name) < f.range.begin)) locals.insert(name);
+      if (!before.contains(name)) locals.insert(name);
     });
     forEachVariable(*query, [&](const std::string& name, SourceRange) {
       if (locals.contains(name)) stored.insert(name);
