@@ -140,13 +140,18 @@ static uint32_t add_built(const aslc_program *p, const aslc_predicate *d, const 
   return post_change(p, d, d->add_trigger, built, intention) ? ASLC_SUSPEND : ASLC_STOP;
 }
 
-/* The ground arguments of a belief a formula adds. A slot has room for the
- * largest shape; smaller ones leave cells unused. */
-static bool build(const aslc_program *p, const aslc_predicate *d, const aslc_cell *args, uint32_t count,
-                  const aslc_cell *vars, aslc_cell *out) {
-  if (d->cells <= ASLC_SCRATCH_CELLS && aslc_rt_build_args(p, args, count, vars, out, d->cells) >= 0) return true;
+/* The ground arguments of a belief a formula adds, or the outcome when
+ * there are none: arithmetic on an unbound variable fails the formula (as in
+ * Jason), a term larger than the slot stops the agent. A slot has room for
+ * the largest shape; smaller ones leave cells unused. */
+#define BUILT 0xFFu
+static uint32_t build(const aslc_program *p, const aslc_predicate *d, const aslc_cell *args, uint32_t count,
+                      const aslc_cell *vars, aslc_cell *out) {
+  int32_t n = d->cells <= ASLC_SCRATCH_CELLS ? aslc_rt_build_args(p, args, count, vars, out, d->cells) : -1;
+  if (n >= 0) return BUILT;
+  if (n == -2) return ASLC_FAIL;
   if (p->state->status == ASLC_RUNNING) aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
-  return false;
+  return ASLC_STOP;
 }
 
 static uint32_t add_annotated(const aslc_program *p, const aslc_predicate *d, const aslc_cell *args, uint32_t count,
@@ -157,7 +162,8 @@ uint32_t aslc_rt_add_belief(const aslc_program *p, uint32_t predicate, const asl
   const aslc_predicate *d = &p->predicates[predicate];
   if (d->flags & ASLC_PREDICATE_ANNOTATED) return add_annotated(p, d, args, count, vars, intention);
   aslc_cell built[ASLC_SCRATCH_CELLS];
-  if (!build(p, d, args, count, vars, built)) return ASLC_STOP;
+  uint32_t outcome = build(p, d, args, count, vars, built);
+  if (outcome != BUILT) return outcome;
   return add_built(p, d, built, intention);
 }
 
@@ -198,7 +204,8 @@ uint32_t aslc_rt_replace_belief(const aslc_program *p, uint32_t predicate, const
     return add_annotated(p, d, args, count, vars, intention);
   }
   aslc_cell built[ASLC_SCRATCH_CELLS];
-  if (!build(p, d, args, count, vars, built)) return ASLC_STOP;
+  uint32_t outcome = build(p, d, args, count, vars, built);
+  if (outcome != BUILT) return outcome;
   /* The removal half is an external event, as in Jason. */
   if (held(d) > 0 && !remove_posting(p, d, 0, ASLC_NONE)) return ASLC_STOP;
   return add_built(p, d, built, intention);
@@ -264,7 +271,8 @@ static aslc_cell *annotations_in(const aslc_predicate *d, aslc_cell *belief) {
 static uint32_t add_annotated(const aslc_program *p, const aslc_predicate *d, const aslc_cell *args, uint32_t count,
                               aslc_cell *vars, uint32_t intention) {
   aslc_cell built[ASLC_SCRATCH_CELLS];
-  if (!build(p, d, args, count, vars, built)) return ASLC_STOP;
+  uint32_t outcome = build(p, d, args, count, vars, built);
+  if (outcome != BUILT) return outcome;
   aslc_cell *named = annotations_in(d, built);
   uint32_t head = (uint32_t)(named - built); /* the arguments' cells */
   aslc_cell additions[ASLC_SCRATCH_CELLS];

@@ -2364,3 +2364,15 @@ TEST_F(RuntimeAnnotations, BeliefFromAnotherSourceStays) {
   ASSERT_EQ(held(b), 1u);
   EXPECT_TRUE(same(annotationsOf(0), List({Struct(kSource, {Atom(kAlice)})})));
 }
+
+// +b(X + 1) with X unbound: the arithmetic fails, so the formula fails (as
+// '!g(X + 1)' does), the agent goes on, nothing is added.
+TEST_F(RuntimeBeliefs, ArithmeticOnAnUnboundVariableFailsTheChange) {
+  start();
+  Cells arg = Op(ASLC_OP_ADD, Var(0), Int(1));
+  EXPECT_EQ(aslc_rt_add_belief(&prog, b, arg.data(), 1, vars, 0), uint32_t{ASLC_FAIL});
+  EXPECT_EQ(aslc_rt_replace_belief(&prog, b, arg.data(), 1, vars, 0), uint32_t{ASLC_FAIL});
+  EXPECT_EQ(held(b), 0u);
+  EXPECT_TRUE(g_hooks.faults.empty());
+  EXPECT_EQ(state->status, ASLC_RUNNING);
+}
