@@ -362,13 +362,17 @@ class Solver {
     return index < plans ? widths_.frames[index] : widths_.clauses[index - plans];
   }
 
-  void write(const Channel& c, std::size_t k, unsigned cells) {
-    std::vector<unsigned>& args = channels_[c];
-    if (args.size() <= k) args.resize(k + 1, 0);
-    if (cells > args[k]) {
-      args[k] = cells;
-      changed = true;
-    }
+  // Something written to a channel: a literal's arguments built in
+  // `scope` (kNoPlan: constants), or a percept's values (no literal: one
+  // cell each).
+  struct Producer {
+    const Literal* literal;
+    std::size_t scope;
+    std::optional<Names> seen;
+  };
+
+  void produce(const Channel& c, const Literal* literal, std::size_t scope, std::optional<Names> seen = std::nullopt) {
+    producers_[c].push_back({literal, scope, std::move(seen)});
   }
 
   void run(const Use& u) {
@@ -382,16 +386,68 @@ class Solver {
     for (std::size_t k = 0; k < u.literal->args.size(); ++k) {
       const Term& arg = *u.literal->args[k];
       if (u.writes) {
-        write(u.channel, k, built(arg, u.plan, u.seen ? &*u.seen : nullptr));
+        built(arg, u.plan, u.seen ? &*u.seen : nullptr);  // reports what cannot fit
         continue;
       }
       if (u.channel.first == Flow::GoalAnswer || u.channel.first == Flow::TestAnswer || u.channel.first == Flow::Rule) {
         if (!groundIn(arg, u.bound)) receive(arg, answer(u, k), u.plan, u.bound);
         continue;
       }
-      auto c = channels_.find(u.channel);
-      if (c != channels_.end() && k < c->second.size() && c->second[k] > 0) receive(arg, c->second[k], u.plan, u.bound);
+      auto written = producers_.find(u.channel);
+      if (written == producers_.end()) continue;
+      for (const Producer& from : written->second) {
+        if (!from.literal) {
+          receive(arg, 1, u.plan, u.bound);
+        } else if (k < from.literal->args.size()) {
+          match(arg, u.plan, u.bound, *from.literal->args[k], from);
+        }
+      }
     }
+  }
+
+  // A pattern of scope `plan` matched against what `from` writes, shape by
+  // shape: a variable takes the cells of the term it meets; where the
+  // written term is a variable, the pattern takes that variable's room;
+  // different functors never match, so they give nothing.
+  void match(const Term& pattern, std::size_t plan, const Names& bound, const Term& value, const Producer& from) {
+    const Names* seen = from.seen ? &*from.seen : nullptr;
+    if (const auto* v = pattern.as<Variable>()) {
+      if (!v->anonymous() && !bound.contains(v->name)) raise(plan, v->name, built(value, from.scope, seen));
+      return;
+    }
+    if (value.as<Variable>()) return receive(pattern, built(value, from.scope, seen), plan, bound);
+    const auto* lp = pattern.as<Literal>();
+    const auto* lv = value.as<Literal>();
+    if (lp && lv) {
+      if (lp->functor != lv->functor || lp->args.size() != lv->args.size()) return;
+      for (std::size_t k = 0; k < lp->args.size(); ++k) match(*lp->args[k], plan, bound, *lv->args[k], from);
+      return;
+    }
+    const auto* xp = pattern.as<List>();
+    const auto* xv = value.as<List>();
+    if (xp && xv) matchLists(*xp, 0, plan, bound, *xv, 0, from);
+  }
+
+  void matchLists(const List& p, std::size_t i, std::size_t plan, const Names& bound, const List& v, std::size_t j,
+                  const Producer& from) {
+    for (; i < p.elements.size() && j < v.elements.size(); ++i, ++j) match(*p.elements[i], plan, bound, *v.elements[j], from);
+    const Names* seen = from.seen ? &*from.seen : nullptr;
+    if (i < p.elements.size()) {
+      // The value ends first: its tail (a variable) holds the pattern's rest.
+      if (!v.tail) return;
+      if (const auto* tail = v.tail->as<List>()) return matchLists(p, i, plan, bound, *tail, 0, from);
+      unsigned cells = built(*v.tail, from.scope, seen);
+      for (; i < p.elements.size(); ++i) receive(*p.elements[i], cells > 2 ? cells - 2 : 1, plan, bound);
+      if (p.tail) receive(*p.tail, cells, plan, bound);
+      return;
+    }
+    if (!p.tail) return;
+    if (const auto* tail = p.tail->as<List>()) return matchLists(*tail, 0, plan, bound, v, j, from);
+    // The pattern's tail takes the value's rest, a list of its own.
+    unsigned rest = 1;
+    for (; j < v.elements.size(); ++j) rest += built(*v.elements[j], from.scope, seen) + 1;
+    if (v.tail) rest += built(*v.tail, from.scope, seen) - 1;
+    receive(*p.tail, std::min(rest, kMaxTermCells), plan, bound);
   }
 
   // Unification binds one side's unbound variables to the other side's
@@ -488,7 +544,7 @@ class Solver {
   TermWidths& widths_;
   std::map<Signature, unsigned> annotations_;  // storedAnnotations()
   std::map<Channel, std::vector<std::size_t>> answers_;
-  std::map<Channel, std::vector<unsigned>> channels_;
+  std::map<Channel, std::vector<Producer>> producers_;
 };
 
 // What a scope's variables occur in, in order: a plan's trigger, context
@@ -547,17 +603,20 @@ TermWidths computeTermWidths(const Program& program, const std::vector<Signature
   const std::vector<Use>& uses = collected.uses;
 
   Solver solver(agent, widths, storedAnnotations(agent), collected.answers);
-  // Constants and percepts write once.
-  auto writeConstants = [&](Flow flow, const Term& literal) {
+  // What each channel carries: constants, percepts, and the plans' and
+  // clauses' writes.
+  auto constants = [&](Flow flow, const Term& literal) {
     const auto* l = literal.as<Literal>();
     auto sig = l ? signatureOf(*l) : std::nullopt;
     if (!sig) return;
-    for (std::size_t k = 0; k < l->args.size(); ++k) solver.write({flow, *sig}, k, solver.built(*l->args[k], kNoPlan));
+    for (const TermPtr& a : l->args) solver.built(*a, kNoPlan);  // reports what cannot fit
+    solver.produce({flow, *sig}, l, kNoPlan);
   };
-  for (const Belief& b : agent.beliefs) writeConstants(Flow::Belief, *b.literal);
-  for (const InitialGoal& g : agent.initialGoals) writeConstants(Flow::Goal, *g.literal);
-  for (const Signature& p : percepts) {
-    for (std::size_t k = 0; k < p.arity; ++k) solver.write({Flow::Belief, p}, k, 1);
+  for (const Belief& b : agent.beliefs) constants(Flow::Belief, *b.literal);
+  for (const InitialGoal& g : agent.initialGoals) constants(Flow::Goal, *g.literal);
+  for (const Signature& p : percepts) solver.produce({Flow::Belief, p}, nullptr, kNoPlan);
+  for (const Use& u : uses) {
+    if (u.writes) solver.produce(u.channel, u.literal, u.plan, u.seen);
   }
   do {
     solver.changed = false;

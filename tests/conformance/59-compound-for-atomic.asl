@@ -2,7 +2,7 @@
 // ever meet atomic values: 'for (item(f(N, _)))' visits the items in
 // belief order and N is an integer at each solution (the documented limit
 // is about loop variables that can hold structures; N cannot).
-// features: print, beliefs, for, compound-binding, structure-shapes
+// features: print, beliefs, for, compound-binding
 // tight: intention_stack_depth intentions events beliefs
 //
 // Derivation (one intention). item/1 = [f(1,[a]), f(2,g(b))] (source

@@ -6,9 +6,7 @@
 # `aslc compile`, never a silent change): their cases are skipped, not
 # dropped, and run again as soon as the tag leaves this list. `recursion`:
 # the bounds analysis rejects non-tail recursion through `!`.
-# `structure-shapes`: variable rooms come from widths, not shapes, so a `for`
-# variable that only meets numbers inside structures is rejected (docs/bounds.md).
-set(ASLC_CONFORMANCE_UNSUPPORTED "recursion,structure-shapes" CACHE STRING
+set(ASLC_CONFORMANCE_UNSUPPORTED "recursion" CACHE STRING
   "Comma-separated feature tags (see the '// features:' lines in tests/conformance) whose conformance cases are skipped")
 # The environment variable is one comma-separated list; a CMake list works too.
 string(REPLACE ";" "," conformance_unsupported "${ASLC_CONFORMANCE_UNSUPPORTED}")
