@@ -11,6 +11,7 @@ aslc_library(aslc_analysis
   Program.cpp
   Report.cpp
   Rules.cpp
+  TermFlows.cpp
   TermWidths.cpp
   NameAndTypeCheck.cpp
   PlanCheck.cpp
