@@ -14,8 +14,7 @@ const aslc_cell *aslc_rt_annotations_of(const aslc_program *p, const aslc_predic
   if (!(d->flags & ASLC_PREDICATE_ANNOTATED)) {
     return d->flags & ASLC_PREDICATE_PERCEPT ? p->annotations->percept : p->annotations->self;
   }
-  for (uint32_t k = 0; k < d->arity; ++k) belief += belief->size;
-  return belief;
+  return aslc_rt_skip(belief, d->arity);
 }
 
 /* ------------------------------------------------------------- order */
@@ -157,7 +156,7 @@ int32_t aslc_rt_annotations_merge(const aslc_program *p, aslc_cell *list, uint32
     items[at] = candidates[k];
   }
   if (new_count == 0) return 0;
-  if (n > MAX_ANNOTATIONS || write_list(fresh, new_count, added, added_room) < 0) return -1;
+  if (n > MAX_ANNOTATIONS || (added && write_list(fresh, new_count, added, added_room) < 0)) return -1;
   aslc_cell merged[ASLC_SCRATCH_CELLS];
   int32_t cells = write_list(items, n, merged, room < ASLC_SCRATCH_CELLS ? room : ASLC_SCRATCH_CELLS);
   if (cells < 0) return -1;

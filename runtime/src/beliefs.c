@@ -261,13 +261,13 @@ void aslc_rt_add_initial_beliefs(const aslc_program *p) {
 
 /* Where the annotation list of a belief (or built arguments) starts. */
 static aslc_cell *annotations_in(const aslc_predicate *d, aslc_cell *belief) {
-  for (uint32_t k = 0; k < d->arity; ++k) belief += belief->size;
-  return belief;
+  return (aslc_cell *)aslc_rt_skip(belief, d->arity);
 }
 
-/* +b(..)[..]: the arguments and annotations built, `source(self)` added
- * when they name no source; a belief already held takes the annotations it
- * lacks, and the event carries just those (Jason's importAnnots). */
+/* +b(..)[..]: the arguments and annotations built, then the annotations
+ * sorted, without duplicates and with `source(self)` when they name no
+ * source; a belief already held takes the annotations it lacks, and the
+ * event carries just those (Jason's importAnnots). */
 static uint32_t add_annotated(const aslc_program *p, const aslc_predicate *d, const aslc_cell *args, uint32_t count,
                               aslc_cell *vars, uint32_t intention) {
   aslc_cell built[ASLC_SCRATCH_CELLS];
@@ -276,41 +276,31 @@ static uint32_t add_annotated(const aslc_program *p, const aslc_predicate *d, co
   aslc_cell *named = annotations_in(d, built);
   uint32_t head = (uint32_t)(named - built); /* the arguments' cells */
   aslc_cell additions[ASLC_SCRATCH_CELLS];
-  __builtin_memcpy(additions, named, named->size * sizeof *named);
-  if (!aslc_rt_annotations_sourced(p, additions)) {
-    aslc_cell empty = {ASLC_NIL, 0, 1, 0}, unused[ASLC_SCRATCH_CELLS];
-    aslc_cell list[ASLC_SCRATCH_CELLS];
-    list[0] = empty;
-    /* additions := additions + [source(self)], sorted */
-    if (aslc_rt_annotations_merge(p, list, ASLC_SCRATCH_CELLS, additions, unused, ASLC_SCRATCH_CELLS) < 0 ||
-        aslc_rt_annotations_merge(p, list, ASLC_SCRATCH_CELLS, p->annotations->self, unused, ASLC_SCRATCH_CELLS) < 0) {
-      aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
-      return ASLC_STOP;
-    }
-    __builtin_memcpy(additions, list, list[0].size * sizeof *list);
+  additions[0] = (aslc_cell){ASLC_NIL, 0, 1, 0};
+  if (aslc_rt_annotations_merge(p, additions, ASLC_SCRATCH_CELLS, named, 0, 0) < 0 ||
+      (!aslc_rt_annotations_sourced(p, additions) &&
+       aslc_rt_annotations_merge(p, additions, ASLC_SCRATCH_CELLS, p->annotations->self, 0, 0) < 0)) {
+    aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
+    return ASLC_STOP;
   }
-  aslc_cell event[ASLC_SCRATCH_CELLS];
-  __builtin_memcpy(event, built, head * sizeof *built);
   for (uint32_t i = 0; i < held(d); ++i) {
     aslc_cell *belief = slot(d, i);
     if (!same_args(d, belief, built)) continue;
     aslc_cell *list = annotations_in(d, belief);
-    int32_t merged = aslc_rt_annotations_merge(p, list, d->cells - (uint32_t)(list - belief), additions, event + head,
-                                               ASLC_SCRATCH_CELLS - head);
+    /* The event: the arguments, then the annotations that were new. */
+    int32_t merged = aslc_rt_annotations_merge(p, list, d->cells - head, additions, named, ASLC_SCRATCH_CELLS - head);
     if (merged < 0) {
       aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
       return ASLC_STOP;
     }
     if (merged == 0) return ASLC_CONTINUE; /* nothing new, no event */
-    return post_change(p, d, d->add_trigger, event, intention) ? ASLC_SUSPEND : ASLC_STOP;
+    return post_change(p, d, d->add_trigger, built, intention) ? ASLC_SUSPEND : ASLC_STOP;
   }
-  /* A new belief: its annotations sorted. */
-  aslc_cell empty = {ASLC_NIL, 0, 1, 0};
-  named[0] = empty;
-  if (aslc_rt_annotations_merge(p, named, d->cells - head, additions, event + head, ASLC_SCRATCH_CELLS - head) < 0) {
+  if (head + additions[0].size > d->cells) {
     aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
     return ASLC_STOP;
   }
+  __builtin_memcpy(named, additions, additions[0].size * sizeof *additions);
   if (!insert_front(p, d, built)) return ASLC_STOP;
   return post_change(p, d, d->add_trigger, built, intention) ? ASLC_SUSPEND : ASLC_STOP;
 }
@@ -322,9 +312,7 @@ static uint32_t add_annotated(const aslc_program *p, const aslc_predicate *d, co
 static uint32_t remove_annotations(const aslc_program *p, const aslc_predicate *d, uint32_t index,
                                    const aslc_cell *args, aslc_cell *vars, uint32_t owner) {
   aslc_cell named[ASLC_SCRATCH_CELLS];
-  const aslc_cell *pattern = args;
-  for (uint32_t k = 0; k < d->arity; ++k) pattern += pattern->size;
-  if (aslc_rt_build(p, pattern, vars, named, ASLC_SCRATCH_CELLS) < 0) {
+  if (aslc_rt_build(p, aslc_rt_skip(args, d->arity), vars, named, ASLC_SCRATCH_CELLS) < 0) {
     aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
     return ASLC_STOP;
   }

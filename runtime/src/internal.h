@@ -26,6 +26,13 @@ int32_t aslc_rt_build_args(const aslc_program *p, const aslc_cell *args, uint32_
 /* One relation or `=` (no connectives), evaluated now (terms.c). */
 bool aslc_rt_relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars, aslc_trail *trail);
 
+/* The cells after the first `count` terms from `t` (a belief's arguments:
+ * its annotation list, when its predicate stores one). */
+static inline const aslc_cell *aslc_rt_skip(const aslc_cell *t, uint32_t count) {
+  for (uint32_t k = 0; k < count; ++k) t += t->size;
+  return t;
+}
+
 /* Annotations (annotations.c). The list of a stored belief (or belief
  * event), or the implied one of a predicate that stores none. */
 const aslc_cell *aslc_rt_annotations_of(const aslc_program *p, const aslc_predicate *d, const aslc_cell *belief);
@@ -33,8 +40,8 @@ const aslc_cell *aslc_rt_annotations_of(const aslc_program *p, const aslc_predic
 bool aslc_rt_annotations_subset(const aslc_program *p, const aslc_cell *pattern, const aslc_cell *list, aslc_cell *vars,
                                 aslc_trail *trail);
 /* Adds to `list` (in place, `room` cells) the annotations of `additions` it
- * lacks, in Jason's order, and writes those to `added`: 1 if some were
- * new, 0 if none, -1 if the result would not fit. */
+ * lacks, in Jason's order, and writes those to `added` (unless null): 1 if
+ * some were new, 0 if none, -1 if the result would not fit. */
 int32_t aslc_rt_annotations_merge(const aslc_program *p, aslc_cell *list, uint32_t room, const aslc_cell *additions,
                                   aslc_cell *added, uint32_t added_room);
 /* Removes from `list` those of `removals`; whether a source(..) is left. */
