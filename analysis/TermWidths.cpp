@@ -55,6 +55,26 @@ unsigned TermWidths::argumentCells(const Term& literal, std::optional<std::size_
 
 namespace {
 
+// The first variable of a structure or list that may be unbound where it
+// is built (`_` always is); empty when it is ground. An expression on an
+// unbound variable fails the formula instead, so it does not count.
+std::string unboundInside(const Term& t, const Names& bound) {
+  if (const auto* v = t.as<Variable>()) return v->anonymous() ? "_" : bound.contains(v->name) ? "" : v->name;
+  std::string found;
+  auto visit = [&](const Term& part) {
+    if (found.empty()) found = unboundInside(part, bound);
+  };
+  if (const auto* l = t.as<Literal>()) {
+    for (const TermPtr& a : l->args) visit(*a);
+  } else if (const auto* list = t.as<List>()) {
+    for (const TermPtr& e : list->elements) visit(*e);
+    if (list->tail) visit(*list->tail);
+  }
+  return found;
+}
+
+bool compound(const Term& t) { return t.as<Literal>() || t.as<List>(); }
+
 // Widths only grow and stop at kMaxTermCells, so the iteration ends.
 class Solver {
  public:
@@ -64,6 +84,15 @@ class Solver {
 
   bool changed = false;
   std::map<const Term*, unsigned> tooLarge;  // terms that can exceed the limit, and the cells first seen
+
+  // A variable that may be unbound where it would take a structure with
+  // unbound variables inside, or meet another unbound variable: Jason
+  // shares them; a compiled variable holds a ground copy.
+  struct Sharing {
+    std::string what;
+    SourceRange written;  // where the structure is built, when elsewhere
+  };
+  std::map<const Term*, Sharing> shared;
 
   // The cells `t` takes when plan `plan` builds it; a variable not in
   // `seen` is unbound there (one cell).
@@ -122,14 +151,17 @@ class Solver {
   // Something written to a channel: a literal's arguments built in
   // `scope` (kNoPlan: constants), or a percept's values (no literal: one
   // cell each).
+  // `bound`: its variables certainly bound there.
   struct Producer {
     const Literal* literal;
     std::size_t scope;
     std::optional<Names> seen;
+    Names bound;
   };
 
-  void produce(const Channel& c, const Literal* literal, std::size_t scope, std::optional<Names> seen = std::nullopt) {
-    producers_[c].push_back({literal, scope, std::move(seen)});
+  void produce(const Channel& c, const Literal* literal, std::size_t scope, std::optional<Names> seen = std::nullopt,
+               Names bound = {}) {
+    producers_[c].push_back({literal, scope, std::move(seen), std::move(bound)});
   }
 
   void run(const Use& u) {
@@ -169,7 +201,10 @@ class Solver {
   void match(const Term& pattern, std::size_t plan, const Names& bound, const Term& value, const Producer& from) {
     const Names* seen = from.seen ? &*from.seen : nullptr;
     if (const auto* v = pattern.as<Variable>()) {
-      if (!v->anonymous() && !bound.contains(v->name)) raise(plan, v->name, built(value, from.scope, seen));
+      if (!v->anonymous() && !bound.contains(v->name)) {
+        raise(plan, v->name, built(value, from.scope, seen));
+        takesOpen(*v, value, from.bound, value.range);
+      }
       return;
     }
     if (value.as<Variable>()) return receive(pattern, built(value, from.scope, seen), plan, bound);
@@ -201,6 +236,9 @@ class Solver {
     if (!p.tail) return;
     if (const auto* tail = p.tail->as<List>()) return matchLists(*tail, 0, plan, bound, v, j, from);
     // The pattern's tail takes the value's rest, a list of its own.
+    if (const auto* tail = p.tail->as<Variable>(); tail && !tail->anonymous() && !bound.contains(tail->name)) {
+      takesOpen(*tail, v, from.bound, v.range, j);
+    }
     unsigned rest = 1;
     for (; j < v.elements.size(); ++j) rest += built(*v.elements[j], from.scope, seen) + 1;
     if (v.tail) rest += built(*v.tail, from.scope, seen) - 1;
@@ -219,6 +257,7 @@ class Solver {
     if (va || vb) {
       const Term& var = va ? a : b;
       const Term& other = va ? b : a;
+      sharesIn(*var.as<Variable>(), other, bound);
       if (groundIn(other, bound)) receive(var, built(other, plan), plan, bound);
       if (!var.as<Variable>()->anonymous()) receive(other, built(var, plan), plan, bound);
       // Matched: both sides are ground now.
@@ -239,6 +278,31 @@ class Solver {
   }
 
  private:
+  // `v`, unbound, takes `value` (from element `first` on, for a list's
+  // rest), built where the variables `ground` are bound.
+  void takesOpen(const Variable& v, const Term& value, const Names& ground, SourceRange written, std::size_t first = 0) {
+    std::string inside;
+    if (const auto* list = value.as<List>()) {
+      for (std::size_t k = first; k < list->elements.size() && inside.empty(); ++k) inside = unboundInside(*list->elements[k], ground);
+      if (inside.empty() && list->tail) inside = unboundInside(*list->tail, ground);
+    } else if (compound(value)) {
+      inside = unboundInside(value, ground);
+    }
+    if (inside.empty()) return;
+    shared.try_emplace(&v, Sharing{"'" + v.name + "' may be bound here to a structure with '" + inside + "' unbound inside",
+                                   written});
+  }
+
+  // `var = other` in a formula or condition, with `bound` bound before it.
+  void sharesIn(const Variable& var, const Term& other, const Names& bound) {
+    if (var.anonymous() || bound.contains(var.name)) return;
+    const auto* v = other.as<Variable>();
+    if (!v) return takesOpen(var, other, bound, {});
+    if (v->anonymous() || v->name == var.name || bound.contains(v->name)) return;
+    shared.try_emplace(&var, Sharing{"'" + var.name + "' and '" + v->name + "' may both be unbound here, and '=' would make "
+                                     "them one variable", {}});
+  }
+
   void raise(std::size_t plan, const std::string& name, unsigned cells) {
     if (plan == kNoPlan) return;
     auto it = scope(plan).variables.find(name);
@@ -290,6 +354,7 @@ class Solver {
     rest = std::min(rest, kMaxTermCells);
     if (ground) receive(*shorter->tail, rest, plan, bound);
     const auto* tailVar = shorter->tail->as<Variable>();
+    if (tailVar && !tailVar->anonymous() && !bound.contains(tailVar->name)) takesOpen(*tailVar, *longer, bound, {}, from);
     if (tailVar && !tailVar->anonymous()) {
       unsigned tail = built(*shorter->tail, plan);
       for (std::size_t k = from; k < longer->elements.size(); ++k) receive(*longer->elements[k], tail > 2 ? tail - 2 : 1, plan, bound);
@@ -369,7 +434,7 @@ TermWidths computeTermWidths(const Program& program, const std::vector<Signature
   for (const InitialGoal& g : agent.initialGoals) constants(Flow::Goal, *g.literal);
   for (const Signature& p : percepts) solver.produce({Flow::Belief, p}, nullptr, kNoPlan);
   for (const Use& u : uses) {
-    if (u.writes) solver.produce(u.channel, u.literal, u.plan, u.seen);
+    if (u.writes) solver.produce(u.channel, u.literal, u.plan, u.seen, u.bound);
   }
   do {
     solver.changed = false;
@@ -386,6 +451,12 @@ TermWidths computeTermWidths(const Program& program, const std::vector<Signature
     diags.report(DiagId::UnboundedTerm, term->range, {std::to_string(kMaxTermCells)})
         .note({}, "a variable bound to a structure or list holds a copy of it; a list that a recursion keeps extending "
                   "has no static bound");
+  }
+  std::vector<std::pair<const Term*, Solver::Sharing>> shared(solver.shared.begin(), solver.shared.end());
+  std::sort(shared.begin(), shared.end(), [](const auto& x, const auto& y) { return x.first->range.begin < y.first->range.begin; });
+  for (const auto& [variable, sharing] : shared) {
+    auto diag = diags.report(DiagId::SharedVariable, variable->range, {sharing.what});
+    if (sharing.written.valid()) diag.note(sharing.written, "the structure is built here");
   }
   for (std::size_t i = 0; i < agent.plans.size(); ++i) {
     const Plan& plan = agent.plans[i];

@@ -114,6 +114,10 @@ static void hand_back(const aslc_program *p, const aslc_frame *done, aslc_frame 
   const aslc_plan *plan = &p->plans[done->plan];
   if (site == 0 || site > p->site_count || p->triggers[plan->trigger].kind < ASLC_ADD_GOAL) return; /* a belief plan answers no goal */
   caller->site = 0;
+  if (aslc_rt_shares(plan->trigger_args, plan->trigger_arg_count, done->vars)) {
+    aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED);
+    return;
+  }
   aslc_cell built[ASLC_SCRATCH_CELLS];
   if (aslc_rt_build_args(p, plan->trigger_args, plan->trigger_arg_count, done->vars, built, ASLC_SCRATCH_CELLS) < 0) return;
   aslc_trail trail;

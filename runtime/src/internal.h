@@ -23,6 +23,12 @@ aslc_event *aslc_rt_reserve_event(const aslc_program *p, uint32_t trigger, uint3
 int32_t aslc_rt_build_args(const aslc_program *p, const aslc_cell *args, uint32_t count, const aslc_cell *vars,
                            aslc_cell *out, uint32_t room);
 
+/* Whether a variable unbound in `vars` occurs twice in the `count`
+ * argument patterns `args`: handing them back would make two of the
+ * caller's variables one, which a compiled variable (a ground copy) cannot
+ * be (terms.c). */
+bool aslc_rt_shares(const aslc_cell *args, uint32_t count, const aslc_cell *vars);
+
 /* One relation or `=` (no connectives), evaluated now (terms.c). */
 bool aslc_rt_relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars, aslc_trail *trail);
 

@@ -209,27 +209,13 @@ static int prove_call(machine *m, goal *g) {
   return FAILED;
 }
 
-/* A variable left unbound by a clause, given back twice, would make two of
- * the caller's variables one: the profile cannot express that. */
-static bool aliases(const aslc_cell *head, uint32_t cells, const aslc_cell *vars) {
-  for (uint32_t a = 0; a < cells; ++a) {
-    if (head[a].tag != ASLC_VAR || vars[head[a].value].tag != ASLC_FREE) continue;
-    for (uint32_t b = a + 1; b < cells; ++b) {
-      if (head[b].tag == ASLC_VAR && head[b].value == head[a].value) return true;
-    }
-  }
-  return false;
-}
-
 /* A clause's body held: its head, as now bound, answers the call. */
 static bool exit_clause(machine *m, const node *n) {
   const aslc_program *p = m->p;
   const aslc_clause *clause = &p->clauses[n->clause];
   const aslc_cell *call = at(m, n->goal);
   aslc_cell *callee = cells_of(m) + n->aux;
-  uint32_t head_cells = 0;
-  for (uint32_t k = 0; k < call->arity; ++k) head_cells += clause->head[head_cells].size;
-  if (aliases(clause->head, head_cells, callee)) {
+  if (aslc_rt_shares(clause->head, call->arity, callee)) {
     aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED);
     return false;
   }

@@ -237,6 +237,17 @@ uint32_t aslc_rt_unify(const aslc_program *p, const aslc_cell *t, const aslc_cel
   }
 }
 
+bool aslc_rt_shares(const aslc_cell *args, uint32_t count, const aslc_cell *vars) {
+  uint32_t cells = (uint32_t)(aslc_rt_skip(args, count) - args);
+  for (uint32_t a = 0; a < cells; ++a) {
+    if (args[a].tag != ASLC_VAR || vars[args[a].value].tag != ASLC_FREE) continue;
+    for (uint32_t b = a + 1; b < cells; ++b) {
+      if (args[b].tag == ASLC_VAR && args[b].value == args[a].value) return true;
+    }
+  }
+  return false;
+}
+
 uint32_t aslc_rt_unify_args(const aslc_program *p, const aslc_cell *patterns, uint32_t count, const aslc_cell *values,
                             aslc_cell *vars, aslc_trail *trail) {
   uint32_t mark = trail->count;
@@ -317,6 +328,7 @@ static bool is_structure(const aslc_cell *t) { return t->tag == ASLC_STRUCT || t
 static __attribute__((noinline)) bool unify_single(const aslc_program *p, const aslc_cell *single, const aslc_cell *other,
                                                    aslc_cell *vars, aslc_trail *trail) {
   bool unbound = single->tag == ASLC_VAR && vars[single->value].tag == ASLC_FREE;
+  if (unbound && other->tag == ASLC_VAR && other->value == single->value) return true; /* X = X */
   const aslc_cell *source = unbound ? other : single, *target = unbound ? single : other;
   aslc_cell value[ASLC_SCRATCH_CELLS];
   int32_t n = aslc_rt_build(p, source, vars, value, ASLC_SCRATCH_CELLS);

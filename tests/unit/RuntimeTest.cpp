@@ -709,6 +709,12 @@ TEST_F(RuntimeArith, UnifyOfTwoUnboundVariablesFaultsUnsupported) {
   EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_UNSUPPORTED});
 }
 
+TEST_F(RuntimeArith, UnifyOfAnUnboundVariableWithItselfHolds) {
+  EXPECT_EQ(holds(Op(ASLC_OP_UNIFY, Var(0), Var(0))), 1u);
+  EXPECT_EQ(vars[0].tag, ASLC_FREE);
+  EXPECT_TRUE(g_hooks.faults.empty());
+}
+
 TEST_F(RuntimeArith, SlashOfIntegersIsAFloat) {
   // Jason: 7/2 is the double 3.5.
   aslc_cell v = eval(Op(ASLC_OP_DIV, Int(7), Int(2)));
@@ -1746,6 +1752,33 @@ TEST_F(RuntimeGoalBindings, ValueThatDoesNotUnifyChangesNothing) {
   startWithSite();
   runToEnd();
   EXPECT_EQ(g_agent.trace, Trace{"3"});
+}
+
+// +!main <- !g(R, S); <records R>.  +!g(Y, Y).  Y is still unbound when
+// g ends: Jason makes R and S one variable, a compiled variable (a ground
+// copy) cannot be one with another, so the agent faults instead of
+// leaving R and S apart.
+TEST_F(RuntimeGoalBindings, AnswerThatWouldMakeTwoVariablesOneFaults) {
+  Cells twice = Seq({Var(0), Var(0)}), apart = Seq({Var(0), Var(1)});
+  aslc_site pair{apart.data(), 2};
+  eventCells = 2;
+  uint16_t main = goal(kA), g = goal(kG);
+  plan(main, {[g, &apart](const aslc_program* p, uint32_t i, aslc_frame* f) {
+                f->site = 1;
+                return aslc_rt_post_goal(p, g, apart.data(), 2, f->vars, i, 0);
+              },
+              record()});
+  uint16_t same = plan(g, {});
+  plans[same].trigger_args = twice.data();
+  plans[same].trigger_arg_count = 2;
+  initialGoal(main);
+  build();
+  prog.sites = &pair;
+  prog.site_count = 1;
+  aslc_rt_init(&prog);
+  runToEnd();
+  EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_UNSUPPORTED});
+  EXPECT_TRUE(g_agent.trace.empty());
 }
 
 TEST_F(RuntimeCycle, FailureIsHandledByTheNearestGoalWithAFailurePlan) {

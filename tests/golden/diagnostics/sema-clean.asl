@@ -20,7 +20,7 @@ either(X) :- (small(X) | large(X)) & X \== 0.
     report(Msg, S / 2);
     for (item(I)) { report(I, I * 1.5) };
     while (pending(P) & P < N) { -+pending(P + 1) };
-    A = B; B = N; report(A, B);
+    B = N; A = B; report(A, B);
     [H | T] = [1, 2, 3];
     report(H, T);
     f(X, 2) = f(1, Y);
