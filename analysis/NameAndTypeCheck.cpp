@@ -616,13 +616,11 @@ class Checker {
       case BinaryOp::Power: break;
     }
     std::string what = "the arithmetic '" + op + "'";
-    bool integral = b.op == BinaryOp::IntDivide || b.op == BinaryOp::Modulo;
-    Type operandType = integral ? Type::Int : Type::Number;
-    Typed l = numberOperand(1, op, value(*b.lhs, env, &what), operandType, b.lhs->range);
-    Typed r = numberOperand(2, op, value(*b.rhs, env, &what), operandType, b.rhs->range);
+    Typed l = numberOperand(1, op, value(*b.lhs, env, &what), Type::Number, b.lhs->range);
+    Typed r = numberOperand(2, op, value(*b.rhs, env, &what), Type::Number, b.rhs->range);
     // Where the result's type came from: the operand that decided it.
     const Typed& decisive = l.type == Type::Float || (r.type != Type::Float && l.origin.valid()) ? l : r;
-    if (integral) return {Type::Int, {}, {}};
+    if (b.op == BinaryOp::IntDivide) return {Type::Int, {}, {}};  // Jason: (int) x / (int) y
     if (l.type == Type::Float || r.type == Type::Float) return {Type::Float, decisive.origin, decisive.variable};
     if (b.op == BinaryOp::Divide) return {Type::Float, {}, {}};  // Jason: 7/2 is 3.5
     if (l.type == Type::Int && r.type == Type::Int) {

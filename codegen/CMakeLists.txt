@@ -6,7 +6,7 @@ find_program(ASLC_CLANG NAMES clang-19 HINTS ${LLVM_TOOLS_BINARY_DIR} REQUIRED)
 find_program(ASLC_LLVM_LINK NAMES llvm-link-19 llvm-link HINTS ${LLVM_TOOLS_BINARY_DIR} REQUIRED)
 
 set(runtime_dir ${PROJECT_SOURCE_DIR}/runtime)
-set(runtime_sources ${runtime_dir}/src/cycle.c ${runtime_dir}/src/beliefs.c ${runtime_dir}/src/annotations.c ${runtime_dir}/src/terms.c ${runtime_dir}/src/solver.c
+set(runtime_sources ${runtime_dir}/src/cycle.c ${runtime_dir}/src/beliefs.c ${runtime_dir}/src/annotations.c ${runtime_dir}/src/terms.c ${runtime_dir}/src/math.c ${runtime_dir}/src/solver.c
                     ${runtime_dir}/src/format.c)
 file(GLOB runtime_headers ${runtime_dir}/src/*.h ${runtime_dir}/include/aslc/*.h)
 

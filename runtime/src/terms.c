@@ -40,7 +40,7 @@ static float power(float x, int32_t n) {
   return invert ? 1.0f / result : result;
 }
 
-static bool arithmetic(const aslc_program *p, uint32_t op, const aslc_cell *a, const aslc_cell *b, aslc_cell *out) {
+static bool arithmetic(uint32_t op, const aslc_cell *a, const aslc_cell *b, aslc_cell *out) {
   if (!is_number(a) || (b && !is_number(b))) return false;
   bool ints = a->tag == ASLC_INT && (!b || b->tag == ASLC_INT);
   if (op == ASLC_OP_NEG) {
@@ -53,35 +53,32 @@ static bool arithmetic(const aslc_program *p, uint32_t op, const aslc_cell *a, c
     case ASLC_OP_SUB: *out = ints ? make_int((int32_t)(a->value - b->value)) : make_float(as_float(a) - as_float(b)); return true;
     case ASLC_OP_MUL: *out = ints ? make_int((int32_t)(a->value * b->value)) : make_float(as_float(a) * as_float(b)); return true;
     case ASLC_OP_DIV: *out = make_float(as_float(a) / as_float(b)); return true;
-    case ASLC_OP_IDIV:
+    case ASLC_OP_IDIV: {
+      /* Jason: (int) x / (int) y; dividing by zero is an arithmetic error,
+       * which fails the formula. */
+      int32_t n = ints ? x : aslc_rt_float_to_int(as_float(a)), d = ints ? y : aslc_rt_float_to_int(as_float(b));
+      if (d == 0) return false;
+      *out = make_int(n == INT32_MIN && d == -1 ? INT32_MIN : n / d); /* C truncates toward zero, as Java */
+      return true;
+    }
     case ASLC_OP_MOD:
-      if (!ints) {
-        aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED); /* div/mod of floats */
-        return false;
-      }
-      if (y == 0) return false; /* Jason: an arithmetic error fails the formula */
-      if (x == INT32_MIN && y == -1) {
-        *out = make_int(op == ASLC_OP_IDIV ? INT32_MIN : 0);
-        return true;
-      }
-      *out = make_int(op == ASLC_OP_IDIV ? x / y : x % y); /* C truncates toward zero, as Jason */
+      /* Java's % on doubles: the sign of x, NaN for a zero divisor. */
+      if (!ints || y == 0) *out = make_float(aslc_rt_float_mod(as_float(a), as_float(b)));
+      else *out = make_int(y == -1 ? 0 : x % y);
       return true;
     case ASLC_OP_POW: {
-      float e = as_float(b);
+      float base = as_float(a), e = as_float(b);
       if (e >= 2147483648.0f || e <= -2147483648.0f) {
         /* An exponent this large is a whole (even) number: the result is
-         * 0, 1 or infinity, as Math.pow gives. */
-        float m = as_float(a) < 0 ? -as_float(a) : as_float(a);
+         * 0, 1 or infinity as Math.pow gives (NaN for 1 and an infinite one). */
+        float m = base < 0 ? -base : base;
         float inf = __builtin_inff();
-        *out = make_float(m == 1.0f ? 1.0f : (m > 1.0f) == (e > 0) ? inf : 0.0f);
+        bool infinite = e == inf || e == -inf;
+        *out = make_float(m == 1.0f ? (infinite ? __builtin_nanf("") : 1.0f) : (m > 1.0f) == (e > 0) ? inf : 0.0f);
         return true;
       }
       int32_t n = (int32_t)e;
-      if ((float)n != e) {
-        aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED); /* a fractional exponent */
-        return false;
-      }
-      *out = make_float(power(as_float(a), n));
+      *out = make_float((float)n == e ? power(base, n) : aslc_rt_power_fraction(base, e));
       return true;
     }
     default: return false;
@@ -101,9 +98,9 @@ uint32_t aslc_rt_value(const aslc_program *p, const aslc_cell *t, const aslc_cel
       if (t->value > ASLC_OP_NEG) return false;
       aslc_cell a, b;
       if (!aslc_rt_value(p, t + 1, vars, &a)) return false;
-      if (t->arity == 1) return arithmetic(p, t->value, &a, 0, out);
+      if (t->arity == 1) return arithmetic(t->value, &a, 0, out);
       if (!aslc_rt_value(p, t + 1 + t[1].size, vars, &b)) return false;
-      return arithmetic(p, t->value, &a, &b, out);
+      return arithmetic(t->value, &a, &b, out);
     }
     case ASLC_INT:
     case ASLC_FLOAT:

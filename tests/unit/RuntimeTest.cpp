@@ -757,9 +757,10 @@ TEST_F(RuntimeArith, ModHasTheSignOfTheDividend) {
 }
 
 TEST_F(RuntimeArith, DivisionByZeroFailsTheFormulaWithoutAFault) {
-  // Jason: an arithmetic error makes the formula fail; the agent goes on.
+  // Jason: an arithmetic error (Java's int division by zero) makes the
+  // formula fail; the agent goes on. `mod` is Java's % on doubles: NaN.
   EXPECT_EQ(holds(Op(ASLC_OP_UNIFY, Var(0), Op(ASLC_OP_IDIV, Int(5), Int(0)))), 0u);
-  EXPECT_EQ(holds(Op(ASLC_OP_UNIFY, Var(0), Op(ASLC_OP_MOD, Int(5), Int(0)))), 0u);
+  EXPECT_TRUE(std::isnan(floatOf(eval(Op(ASLC_OP_MOD, Int(5), Int(0))))));
   aslc_cell out{};
   EXPECT_EQ(aslc_rt_value(&prog, Op(ASLC_OP_IDIV, Int(5), Int(0)).data(), vars, &out), 0u);
   EXPECT_EQ(vars[0].tag, ASLC_FREE);
@@ -784,12 +785,63 @@ TEST_F(RuntimeArith, PowerWithAnIntegralExponent) {
   EXPECT_TRUE(g_hooks.faults.empty());
 }
 
-// The current limit: a fractional exponent (Jason: 2 ** 0.5 = 1.414...) is
-// a fault, not a silently wrong value.
-TEST_F(RuntimeArith, PowerWithAFractionalExponentFaultsUnsupportedForNow) {
-  aslc_cell out{};
-  EXPECT_EQ(aslc_rt_value(&prog, Op(ASLC_OP_POW, Int(2), Float(0.5f)).data(), vars, &out), 0u);
-  EXPECT_EQ(faults(), std::vector<aslc_fault>{ASLC_FAULT_UNSUPPORTED});
+// Math.pow in doubles, rounded to a float. The expected values are
+// Python's math.pow of the same 32-bit operands, rounded to 32 bits (an
+// independent libm): 2.5 ** 3.7, 10 ** -2.5, 3 ** 0.5, a subnormal base, a
+// subnormal result, an overflow.
+TEST_F(RuntimeArith, PowerWithAFractionalExponentIsMathPowRoundedToAFloat) {
+  auto power = [&](float x, float y) { return floatOf(eval(Op(ASLC_OP_POW, Float(x), Float(y)))); };
+  EXPECT_EQ(power(2.5f, 3.7f), 29.67413330078125f);
+  EXPECT_EQ(power(10.0f, -2.5f), 0.003162277629598975f);
+  EXPECT_EQ(power(3.0f, 0.5f), 1.7320507764816284f);
+  EXPECT_EQ(power(9.0f, 0.5f), 3.0f);  // Jason prints 3: so must we
+  EXPECT_EQ(power(1e-40f, 0.5f), 9.999973025467516e-21f);
+  EXPECT_EQ(power(0.5f, 140.5f), 5.072700440855838e-43f);
+  EXPECT_EQ(power(100.0f, 19.5f), INFINITY);
+  EXPECT_EQ(floatOf(eval(Op(ASLC_OP_POW, Int(2), Float(0.5f)))), 1.4142135623730951f);
+  EXPECT_TRUE(g_hooks.faults.empty());
+}
+
+// Java's special cases of Math.pow for a fractional exponent.
+TEST_F(RuntimeArith, PowerWithAFractionalExponentHasJavasSpecialCases) {
+  auto power = [&](float x, float y) { return floatOf(eval(Op(ASLC_OP_POW, Float(x), Float(y)))); };
+  EXPECT_TRUE(std::isnan(power(-8.0f, 0.5f)));  // no real root
+  EXPECT_EQ(power(0.0f, 0.5f), 0.0f);
+  EXPECT_EQ(power(0.0f, -0.5f), INFINITY);
+  EXPECT_EQ(power(-INFINITY, 0.5f), INFINITY);
+  EXPECT_EQ(power(-INFINITY, -0.5f), 0.0f);
+  EXPECT_EQ(power(INFINITY, -0.5f), 0.0f);
+  EXPECT_EQ(power(1.0f, 0.5f), 1.0f);
+  EXPECT_TRUE(std::isnan(power(NAN, 0.5f)));
+  EXPECT_TRUE(std::isnan(power(1.0f, INFINITY)));  // Java: NaN where C's pow gives 1
+  EXPECT_EQ(power(NAN, 0.0f), 1.0f);
+}
+
+// Java's % on doubles is exact and keeps the dividend's sign: the values
+// are Python's math.fmod of the same 32-bit operands.
+TEST_F(RuntimeArith, ModOfFloatsIsJavasExactRemainder) {
+  auto mod = [&](float x, float y) { return floatOf(eval(Op(ASLC_OP_MOD, Float(x), Float(y)))); };
+  EXPECT_EQ(mod(7.5f, 2.0f), 1.5f);
+  EXPECT_EQ(mod(-7.5f, 2.0f), -1.5f);
+  EXPECT_EQ(mod(123456.789f, 0.1f), 0.08722285181283951f);
+  EXPECT_EQ(mod(1e30f, 7.0f), 1.0f);
+  EXPECT_EQ(mod(3.4e38f, 3.0f), 2.0f);
+  EXPECT_EQ(mod(1e-40f, 3e-41f), 9.99826454295757e-42f);  // subnormals
+  EXPECT_EQ(mod(2.0f, INFINITY), 2.0f);
+  EXPECT_TRUE(std::isnan(mod(INFINITY, 2.0f)));
+  EXPECT_TRUE(std::isnan(mod(2.0f, 0.0f)));
+  EXPECT_EQ(floatOf(eval(Op(ASLC_OP_MOD, Int(7), Float(2.5f)))), 2.0f);
+}
+
+// Java's div is (int) x / (int) y: each operand truncated (NaN to 0,
+// saturating), then an int division.
+TEST_F(RuntimeArith, DivOfFloatsTruncatesEachOperandFirst) {
+  EXPECT_EQ(evalInt(Op(ASLC_OP_IDIV, Float(7.9f), Int(2))), 3);
+  EXPECT_EQ(evalInt(Op(ASLC_OP_IDIV, Float(-7.9f), Float(2.5f))), -3);  // -7 / 2
+  EXPECT_EQ(evalInt(Op(ASLC_OP_IDIV, Float(1e20f), Int(3))), 715827882);  // INT32_MAX / 3
+  EXPECT_EQ(evalInt(Op(ASLC_OP_IDIV, Float(NAN), Int(3))), 0);
+  EXPECT_EQ(holds(Op(ASLC_OP_UNIFY, Var(0), Op(ASLC_OP_IDIV, Int(5), Float(0.5f)))), 0u);  // 5 / 0
+  EXPECT_TRUE(g_hooks.faults.empty());
 }
 
 TEST_F(RuntimeArith, PowerWithAHugeIntegralExponentOverflowsToInfinity) {
