@@ -246,7 +246,7 @@ class Checker {
     Env env;
     bindAll(*r.head, env);
     condition(*r.body, env);
-    singletons(found, "rule");
+    singletons(found, r.writtenAsBelief ? "belief" : "rule");
   }
 
   void singletons(const Occurrences& found, const char* what) {

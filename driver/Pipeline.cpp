@@ -7,6 +7,7 @@
 #include "analysis/Checks.h"
 #include "driver/CommandLine.h"
 #include "driver/Targets.h"
+#include "frontend/JasonRewrites.h"
 #include "frontend/Parser.h"
 #include "frontend/ProfileCheck.h"
 #include "support/FileLoader.h"
@@ -36,6 +37,7 @@ void runFrontend(const std::string& agentPath, const std::vector<std::string>& i
   checkEmbeddedProfile(*out.agent, sources, diags);
   // The analyses need a well-formed program inside the profile.
   if (diags.hasErrors()) return;
+  applyJasonRewrites(*out.agent);
   auto program = std::make_unique<analysis::Program>(*out.agent, interfacePaths.empty() ? nullptr : &out.interface);
   analysis::checkNamesAndTypes(*program, sources, diags);
   if (!diags.stopped()) analysis::checkPlans(*program, sources, diags);

@@ -209,6 +209,7 @@ struct Rule {
   SourceRange range;
   TermPtr head;
   TermPtr body;
+  bool writtenAsBelief = false;  // an initial belief with variables (frontend/JasonRewrites.h)
 };
 
 struct InitialGoal {

@@ -5,6 +5,7 @@ aslc_library(aslc_frontend
   AstDump.cpp
   Interface.cpp
   Inventory.cpp
+  JasonRewrites.cpp
   Signature.cpp
   Parser.cpp
   ProfileCheck.cpp

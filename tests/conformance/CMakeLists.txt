@@ -4,9 +4,8 @@
 # conformance.rp2040.NAME (the rp2040 runs need node).
 # Features code generation does not compile yet (each is a clear error from
 # `aslc compile`, never a silent change): their cases are skipped, not
-# dropped, and run again as soon as the tag leaves this list. `recursion`:
-# the bounds analysis rejects non-tail recursion through `!`.
-set(ASLC_CONFORMANCE_UNSUPPORTED "recursion" CACHE STRING
+# dropped, and run again as soon as the tag leaves this list (none today).
+set(ASLC_CONFORMANCE_UNSUPPORTED "" CACHE STRING
   "Comma-separated feature tags (see the '// features:' lines in tests/conformance) whose conformance cases are skipped")
 # The environment variable is one comma-separated list; a CMake list works too.
 string(REPLACE ";" "," conformance_unsupported "${ASLC_CONFORMANCE_UNSUPPORTED}")
