@@ -311,7 +311,8 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   for (const Signature& p : percepts) b.eventCells = std::max(b.eventCells, static_cast<unsigned>(p.arity));
   std::vector<unsigned> clauseCells;
   for (const FrameLayout& clause : widths.clauses) clauseCells.push_back(clause.cells);
-  b.solver = solverSize(program, clauseCells);
+  b.ruleDepths = computeRuleDepths(program, widths, declarations, diags);
+  b.solver = solverSize(program, clauseCells, b.ruleDepths);
 
   ExplorationLimits limits;
   auto eventsBudget = declarations.budgets.find("events");

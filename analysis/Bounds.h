@@ -83,6 +83,7 @@ struct Bounds {
   std::vector<FrameLayout> clauses;  // per rule clause: its variables in the solver
   unsigned eventCells = 0;  // arguments per queued event
   SolverSize solver;        // the rule solver's stacks
+  RuleDepths ruleDepths;    // how deep each recursive cycle of rules nests
   std::vector<BeliefBound> beliefs;
   unsigned beliefsTotal = 0;
   std::vector<StructureSize> ram;

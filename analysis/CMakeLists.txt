@@ -10,6 +10,7 @@ aslc_library(aslc_analysis
   PlanSteps.cpp
   Program.cpp
   Report.cpp
+  RuleDepths.cpp
   Rules.cpp
   TermFlows.cpp
   TermWidths.cpp

@@ -24,8 +24,8 @@ void unknownBudget(const std::string& name, SourceRange range, DiagnosticEngine&
                 didYouMean(name, kBudgetNames)});
 }
 
-// `{ capacity(name/arity, N) }`
-void capacityDirective(const Literal& d, Declarations& out, DiagnosticEngine& diags) {
+// `{ capacity(name/arity, N) }`, `{ depth(name/arity, N) }`
+void predicateDirective(const Literal& d, std::map<Signature, Declared>& out, DiagnosticEngine& diags) {
   const Binary* predicate = d.args.size() == 2 ? d.args[0]->as<Binary>() : nullptr;
   const Literal* name = predicate && predicate->op == BinaryOp::Divide ? predicate->lhs->as<Literal>() : nullptr;
   auto arity = predicate ? positiveInteger(*predicate->rhs) : std::nullopt;
@@ -35,11 +35,11 @@ void capacityDirective(const Literal& d, Declarations& out, DiagnosticEngine& di
   auto value = d.args.size() == 2 ? positiveInteger(*d.args[1]) : std::nullopt;
   if (!name || !name->args.empty() || !arity || !value) {
     diags.report(DiagId::InvalidDeclaration, d.range,
-                 {"expected '{ capacity(name/arity, N) }' with N a positive integer"});
+                 {"expected '{ " + d.functor + "(name/arity, N) }' with N a positive integer"});
     return;
   }
   Signature signature{(name->strongNegation ? "~" : "") + name->functor, *arity};
-  out.capacities[signature] = {*value, d.range};
+  out[signature] = {*value, d.range};
 }
 
 // `{ budget(name, N) }`
@@ -78,7 +78,8 @@ Declarations collectDeclarations(const Program& program, DiagnosticEngine& diags
   for (const Directive& d : program.agent().directives) {
     const auto* l = d.literal ? d.literal->as<Literal>() : nullptr;
     if (!l || d.kind != DirectiveKind::Simple) continue;
-    if (l->functor == "capacity") capacityDirective(*l, out, diags);
+    if (l->functor == "capacity") predicateDirective(*l, out.capacities, diags);
+    if (l->functor == "depth") predicateDirective(*l, out.depths, diags);
     if (l->functor == "budget") budgetDirective(*l, out, diags);
   }
   return out;

@@ -1,6 +1,7 @@
 // Capacities and budgets the user declares, from interface files
 // (`belief b(int)[capacity(8)].`, `budget ram_bytes(512).`) and from
-// directives in the agent (`{ capacity(b/1, 8) }`, `{ budget(ram_bytes, 512) }`).
+// directives in the agent (`{ capacity(b/1, 8) }`, `{ budget(ram_bytes, 512) }`,
+// `{ depth(len/2, 16) }`).
 #pragma once
 
 #include <map>
@@ -19,6 +20,7 @@ struct Declared {
 struct Declarations {
   std::map<Signature, Declared> capacities;  // belief predicate -> most instances
   std::map<std::string, Declared> budgets;   // "ram_bytes", "intentions", ...
+  std::map<Signature, Declared> depths;      // rule predicate -> nested calls of its recursion
 };
 
 // The budgets aslc knows.

@@ -51,6 +51,36 @@ std::string jsonList(const std::vector<std::string>& items) {
   return out + "]";
 }
 
+std::string depthWhy(const RuleDepth& d) {
+  switch (d.source) {
+    case RuleDepth::Source::ShrinkingArgument: return "argument " + std::to_string(d.argument + 1) + " shrinks";
+    case RuleDepth::Source::Declared: return "declared";
+    case RuleDepth::Source::Assumed: return "assumed";
+    case RuleDepth::Source::NotRecursive: break;
+  }
+  return "not recursive";
+}
+
+// The most activations of one cycle of rules a proof holds (0: no rules).
+unsigned deepest(const RuleDepths& d) {
+  unsigned most = 0;
+  for (const RuleDepth& depth : d.depths) most = std::max(most, depth.depth);
+  return most;
+}
+
+// How deep each recursive cycle of rules nests: "; len/2 4 deep (argument 1 shrinks)".
+std::string recursion(const RuleDepths& d) {
+  std::vector<std::string> cycles;
+  for (std::size_t i = 0; i < d.depths.size(); ++i) {
+    const RuleDepth& depth = d.depths[i];
+    if (depth.source == RuleDepth::Source::NotRecursive) continue;
+    std::vector<std::string> names;
+    for (const Signature& m : d.members[i]) names.push_back(m.str());
+    cycles.push_back(join(names, " ") + " " + std::to_string(depth.depth) + " deep (" + depthWhy(depth) + ")");
+  }
+  return cycles.empty() ? "" : "; " + join(cycles, ", ");
+}
+
 }  // namespace
 
 void printBoundsText(const Bounds& b, const std::string& file, std::ostream& out) {
@@ -84,7 +114,7 @@ void printBoundsText(const Bounds& b, const std::string& file, std::ostream& out
   if (const StructureSize* solver = structure(b, "rule solver")) {
     row("rule solver", "", std::to_string(solver->bytes()),
         std::to_string(b.solver.cells) + " cells, " + std::to_string(b.solver.nodes) + " goals, " +
-            std::to_string(b.solver.choices) + " choice points (rules " + std::to_string(kRuleDepth) + " deep)");
+            std::to_string(b.solver.choices) + " choice points" + recursion(b.ruleDepths));
   }
   const StructureSize* agent = structure(b, "agent state");
   row("agent state", "", agent ? std::to_string(agent->bytes()) : "-", "");
@@ -116,6 +146,18 @@ void printBoundsJson(const Bounds& b, const std::string& file, std::ostream& out
     out << (i ? "," : "") << "{\"predicate\":" << jsonString(belief.signature.str()) << ",\"bound\":" << belief.count
         << ",\"cells_each\":" << belief.cellsEach << ",\"bytes\":" << bytesOf("beliefs " + belief.signature.str())
         << ",\"percept\":" << (belief.percept ? "true" : "false") << ",\"why\":" << jsonString(belief.why) << "}";
+  }
+  out << "]},\"rule_solver\":{\"bytes\":" << bytesOf("rule solver") << ",\"rule_depth\":" << deepest(b.ruleDepths)
+      << ",\"recursion\":[";
+  bool first = true;
+  for (std::size_t i = 0; i < b.ruleDepths.depths.size(); ++i) {
+    const RuleDepth& d = b.ruleDepths.depths[i];
+    if (d.source == RuleDepth::Source::NotRecursive) continue;
+    std::vector<std::string> names;
+    for (const Signature& m : b.ruleDepths.members[i]) names.push_back(m.str());
+    out << (first ? "" : ",") << "{\"rules\":" << jsonList(names) << ",\"depth\":" << d.depth
+        << ",\"why\":" << jsonString(depthWhy(d)) << "}";
+    first = false;
   }
   out << "]},\"ram\":{\"bytes\":" << b.ramBytes << ",\"structures\":[";
   for (std::size_t i = 0; i < b.ram.size(); ++i) {

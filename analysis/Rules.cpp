@@ -70,13 +70,13 @@ SolverSize max(const SolverSize& a, const SolverSize& b) {
 // once (an over-approximation for the two sides of a `|`).
 class Sizer {
  public:
-  Sizer(const Agent& agent, const std::vector<unsigned>& clauseCells)
-      : agent_(agent), clauseCells_(clauseCells), rules_(rulesOf(agent)) {}
+  Sizer(const Agent& agent, const std::vector<unsigned>& clauseCells, const RuleDepths& depths)
+      : agent_(agent), clauseCells_(clauseCells), depths_(depths), rules_(rulesOf(agent)) {}
 
   // A query of compiled code: each rule call in it starts at the top.
   SolverSize query(const Term& q) {
     SolverSize size;
-    walk(q, kRuleDepth, true, size);
+    walk(q, 0, kNoCycle, true, size);
     return size;
   }
 
@@ -89,19 +89,23 @@ class Sizer {
     return it == rules_.end() ? nullptr : &it->first;
   }
 
-  // `depth`: how many rule activations may still nest.
-  void walk(const Term& t, unsigned depth, bool top, SolverSize& size) {
+  static constexpr std::size_t kNoCycle = static_cast<std::size_t>(-1);
+
+  // `depth`: how many more activations of the rules of `cycle` (the
+  // caller's) may nest; a call into another cycle starts with its depth.
+  void walk(const Term& t, unsigned depth, std::size_t cycle, bool top, SolverSize& size) {
     if (const auto* b = t.as<Binary>(); b && (b->op == BinaryOp::And || b->op == BinaryOp::Or)) {
       if (!top) (b->op == BinaryOp::And ? size.nodes : size.choices) += 1;
-      walk(*b->lhs, depth, top, size);
-      walk(*b->rhs, depth, top, size);
+      walk(*b->lhs, depth, cycle, top, size);
+      walk(*b->rhs, depth, cycle, top, size);
     } else if (const auto* u = t.as<Unary>(); u && u->op == UnaryOp::Not) {
       if (!top) size.nodes += 1, size.choices += 1;
-      walk(*u->operand, depth, top, size);
+      walk(*u->operand, depth, cycle, top, size);
     } else if (const Signature* callee = rule(t)) {
       size.nodes += 1;                  // its exit
       size.choices += top ? 2 : 1;      // its next clause; where a top call starts
-      size += need(*callee, depth);
+      std::size_t to = depths_.cycle.at(*callee);
+      size += need(*callee, to == cycle ? depth : depths_.depths[to].depth);
     } else if (const auto* l = t.as<Literal>(); l && !top && !l->args.empty() &&
                                                  l->functorKind != FunctorKind::True && l->functorKind != FunctorKind::False) {
       size.choices += 1;  // the next belief
@@ -117,7 +121,7 @@ class Sizer {
     for (std::size_t k : rules_.at(sig)) {
       const Rule& r = agent_.rules[k];
       SolverSize clause{k < clauseCells_.size() ? clauseCells_[k] : 0, 0, 0};
-      if (r.body) walk(*r.body, depth - 1, false, clause);
+      if (r.body) walk(*r.body, depth - 1, depths_.cycle.at(sig), false, clause);
       most = max(most, clause);
     }
     memo_[key] = most;
@@ -126,6 +130,7 @@ class Sizer {
 
   const Agent& agent_;
   const std::vector<unsigned>& clauseCells_;
+  const RuleDepths& depths_;
   std::map<Signature, std::vector<std::size_t>> rules_;
   std::map<std::pair<Signature, unsigned>, SolverSize> memo_;
 };
@@ -144,10 +149,10 @@ void forEachQuery(const Body& body, Fn&& fn) {
 
 }  // namespace
 
-SolverSize solverSize(const Program& program, const std::vector<unsigned>& clauseCells) {
+SolverSize solverSize(const Program& program, const std::vector<unsigned>& clauseCells, const RuleDepths& depths) {
   const Agent& agent = program.agent();
   if (agent.rules.empty()) return {};
-  Sizer sizer(agent, clauseCells);
+  Sizer sizer(agent, clauseCells, depths);
   SolverSize most;
   auto query = [&](const Term& q) { most = max(most, sizer.query(q)); };
   for (const Plan& plan : agent.plans) {

@@ -7,12 +7,9 @@
 #include <vector>
 
 #include "analysis/Program.h"
+#include "analysis/RuleDepths.h"
 
 namespace aslc::analysis {
-
-// Rules nest (recurse) at most this deep in a proof; a deeper proof may
-// not fit the solver's storage and then stops the agent with a fault.
-inline constexpr unsigned kRuleDepth = 8;
 
 // The clauses of each rule predicate, indices into Agent::rules in source order.
 std::map<Signature, std::vector<std::size_t>> rulesOf(const ast::Agent& agent);
@@ -42,9 +39,9 @@ struct SolverSize {
   bool empty() const { return cells == 0 && nodes == 0 && choices == 0; }
 };
 
-// Enough for every query of the plans (contexts, test goals, conditions)
-// whose rules nest at most kRuleDepth deep.
+// Enough for every query of the plans (contexts, test goals, conditions),
+// with each recursive cycle of rules nesting as deep as `depths` says.
 // `clauseCells`: per Agent::rules, the cells its variables take (TermWidths).
-SolverSize solverSize(const Program& program, const std::vector<unsigned>& clauseCells);
+SolverSize solverSize(const Program& program, const std::vector<unsigned>& clauseCells, const RuleDepths& depths);
 
 }  // namespace aslc::analysis

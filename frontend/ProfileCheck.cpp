@@ -49,7 +49,7 @@ constexpr KnownInternalAction kUnsupported[] = {
 };
 
 constexpr std::string_view kKnownDirectives[] = {"include", "begin", "end", "register_function", "namespace",
-                                                 "capacity", "budget"};
+                                                 "capacity", "budget", "depth"};
 
 // Where a term occurs decides what it may contain.
 enum class Place { Body, Context, Belief };
@@ -92,7 +92,7 @@ class Checker {
       unsupported(d.range, "a namespace directive", "all beliefs, goals and plans share one namespace");
     } else if (name == "include") {
       unsupported(d.range, "the 'include' directive", "aslc compiles one source file per agent");
-    } else if (name == "capacity" || name == "budget") {
+    } else if (name == "capacity" || name == "budget" || name == "depth") {
       // aslc's own declarations: checked by the bounds analysis.
     } else if (name == "register_function") {
       unsupported(d.range, "the 'register_function' directive", "user-defined functions are Java code in Jason");

@@ -1,0 +1,44 @@
+// How deep each rule's recursion nests in one proof. The runtime's solver
+// (runtime/src/solver.c) holds an activation per rule call still being
+// proved; its storage (Rules.h, solverSize) is sized for the activations
+// of each recursive cycle of rules that one proof can hold at once.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "analysis/Declarations.h"
+#include "analysis/Program.h"
+#include "analysis/TermWidths.h"
+
+namespace aslc::analysis {
+
+// Without a shrinking argument or a declaration, a recursive rule is
+// assumed to nest at most this deep (a deeper proof stops the agent with a
+// fault); assumed-rule-depth warns where that is so.
+inline constexpr unsigned kAssumedRuleDepth = 8;
+
+struct RuleDepth {
+  enum class Source { NotRecursive, ShrinkingArgument, Declared, Assumed };
+  unsigned depth = 1;  // activations of the cycle's rules at once
+  Source source = Source::NotRecursive;
+  std::size_t argument = 0;  // ShrinkingArgument: the argument (from 0) each recursive call passes a part of
+};
+
+// The rule predicates' cycles (strongly connected components of "a clause
+// of one calls the other"), each with its depth.
+struct RuleDepths {
+  std::map<Signature, std::size_t> cycle;  // per rule predicate
+  std::vector<RuleDepth> depths;           // per cycle
+  std::vector<std::vector<Signature>> members;
+  const RuleDepth& of(const Signature& rule) const { return depths[cycle.at(rule)]; }
+};
+
+// Depths: declared (`{ depth(len/2, N) }`); else, for a rule that calls
+// only itself, from an argument that every recursive call passes a proper
+// part of and every other call passes ground (its cells bound the
+// recursion); else kAssumedRuleDepth (reported as assumed-rule-depth).
+RuleDepths computeRuleDepths(const Program& program, const TermWidths& widths, const Declarations& declarations,
+                             DiagnosticEngine& diags);
+
+}  // namespace aslc::analysis
