@@ -9,6 +9,7 @@
 #include "analysis/BeliefBounds.h"
 #include "analysis/Declarations.h"
 #include "analysis/Explorer.h"
+#include "analysis/GoalRecursion.h"
 #include "analysis/ForLoops.h"
 
 namespace aslc::analysis {
@@ -33,12 +34,14 @@ struct Edge {
 };
 
 // The stack grows without limit exactly when the goal graph has a cycle
-// (contexts are not known, so every edge may be taken). Tail calls to the
-// same goal replace their frame and are no edges. Without a cycle, the
-// longest path is a bound (not always reached: the exploration finds the
-// exact one).
+// (contexts are not known, so every edge may be taken), unless the cycle
+// is a goal posting itself with an argument that shrinks (GoalRecursion.h):
+// its edge goes, and its frames count that many times (`recursion` becomes
+// true). Tail calls to the same goal replace their frame and are no edges.
+// Without a cycle, the longest path is a bound (not always reached: the
+// exploration finds the exact one).
 std::optional<unsigned> structuralStackDepth(const Program& program, const std::vector<PlanCode>& code,
-                                             DiagnosticEngine& diags) {
+                                             const TermWidths& widths, bool& recursion, DiagnosticEngine& diags) {
   std::map<TriggerKey, std::vector<Edge>> edges;
   for (const PlanCode& plan : code) {
     auto& out = edges[plan.trigger];
@@ -76,6 +79,17 @@ std::optional<unsigned> structuralStackDepth(const Program& program, const std::
         out.push_back({handler, program.agent().plans[program.plansFor(handler).front()].trigger.range,
                        "its failure plan"});
       }
+    }
+  }
+
+  std::map<TriggerKey, unsigned> rounds;  // frames of a goal that posts itself, beyond the first
+  for (auto& [from, out] : edges) {
+    auto self = [&](const Edge& e) { return e.to == from; };
+    if (std::none_of(out.begin(), out.end(), self)) continue;
+    if (auto frames = recursionFrames(program, code, widths, from)) {
+      std::erase_if(out, self);
+      rounds[from] = *frames - 1;
+      recursion = true;
     }
   }
 
@@ -122,7 +136,8 @@ std::optional<unsigned> structuralStackDepth(const Program& program, const std::
       unsigned& slot = isHandler ? handler : callee;
       slot = std::max(slot, frames[index[e.to]]);
     }
-    frames[i] = 1 + callee + handler;
+    auto extra = rounds.find(nodes[i]);
+    frames[i] = 1 + callee + handler + (extra == rounds.end() ? 0 : extra->second);
     for (std::size_t caller : callers[i]) {
       if (--pending[caller] == 0) ready.push_back(caller);
     }
@@ -153,7 +168,7 @@ std::optional<unsigned> structuralStackDepth(const Program& program, const std::
     for (std::size_t k = start; k + 1 < walk.size(); ++k) {
       report.note(taken[k]->site, "'" + nodes[walk[k]].str() + "' pushes '" + taken[k]->to.str() + "' here, with " + taken[k]->how);
     }
-    report.note({}, "only a '!g' that is the last formula of a plan for the same goal runs in constant stack, if it binds none of the plan's unbound trigger variables");
+    report.note({}, "only a '!g' that is the last formula of a plan for the same goal runs in constant stack, if it binds none of the plan's unbound trigger variables; a goal that posts itself with a proper part of a ground trigger argument (a list's tail) stacks as many frames as that argument allows");
     return std::nullopt;
   }
   unsigned deepest = 0;
@@ -324,7 +339,8 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
       for (std::size_t plan : program.plansFor({op, TriggerType::Belief, p})) perceptPlans.push_back(plan);
     }
   }
-  std::optional<unsigned> structuralDepth = structuralStackDepth(program, code, diags);
+  bool recursion = false;
+  std::optional<unsigned> structuralDepth = structuralStackDepth(program, code, widths, recursion, diags);
   for (const PlanCode& plan : code) {
     if (plan.steps.size() >= 0xFFF0) {
       diags.report(DiagId::AnalysisLimit, program.agent().plans[plan.planIndex].trigger.range,
@@ -391,6 +407,7 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
       b.intentionDrivers = b.eventDrivers = {"initial goals and beliefs"};
     };
     limits.maxStack = *structuralDepth;
+    limits.deeperIsInfeasible = recursion;
     Exploration x;
     if (*structuralDepth > limits.maxMeasure && !spawns) {
       x.overflow = Exploration::Overflow::States;  // too deep to explore: fall back

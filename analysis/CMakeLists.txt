@@ -6,6 +6,7 @@ aslc_library(aslc_analysis
   Bounds.cpp
   Declarations.cpp
   Explorer.cpp
+  GoalRecursion.cpp
   ForLoops.cpp
   PlanSteps.cpp
   Program.cpp

@@ -365,7 +365,9 @@ struct Explorer::Impl {
 
   // ---------------------------------------------------------------- measures
 
-  void measure(const State& s, const ExplorationLimits& limits) {
+  // Records the state's measures; false if it cannot happen (see
+  // ExplorationLimits::deeperIsInfeasible).
+  bool measure(const State& s, const ExplorationLimits& limits) {
     unsigned intentions = static_cast<unsigned>(s.queue.size());
     unsigned deepest = 0;
     const Intention* deepestIntention = nullptr;
@@ -382,6 +384,7 @@ struct Explorer::Impl {
         look(e.owner);
       }
     }
+    if (limits.deeperIsInfeasible && deepest > limits.maxStack) return false;
     auto events = static_cast<unsigned>(s.events.size());
     if (intentions > result.intentions) {
       result.intentions = intentions;
@@ -405,6 +408,7 @@ struct Explorer::Impl {
       if (deepest > limits.maxStack) result.overflow = Exploration::Overflow::Stack;
     }
     findRaces(s);
+    return true;
   }
 
   // An intention about to act while an event waits whose plans' contexts
@@ -524,15 +528,15 @@ Exploration Explorer::run(const ExplorationLimits& limits) {
     frontier.pop_front();
     if (s.halted) continue;
     for (State& perceived : impl.perceive(s)) {
-      impl.measure(perceived, limits);
+      if (!impl.measure(perceived, limits)) continue;
       std::vector<State> afterEvent;
       impl.eventStep(std::move(perceived), afterEvent);
       for (State& a : afterEvent) {
-        impl.measure(a, limits);
+        if (!impl.measure(a, limits)) continue;
         std::vector<State> afterStep;
         impl.intentionStep(std::move(a), afterStep);
         for (State& b : afterStep) {
-          impl.measure(b, limits);
+          if (!impl.measure(b, limits)) continue;
           if (seen.insert(b.encode()).second) frontier.push_back(std::move(b));
         }
       }

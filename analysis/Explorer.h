@@ -29,6 +29,10 @@ struct ExplorationLimits {
   // exploration stops); the stack is bounded beforehand (Bounds.cpp).
   unsigned maxMeasure = 64;
   unsigned maxStack = 64;
+  // The stack bound is proven from an argument that shrinks (a goal posting
+  // itself), which the exploration does not follow: a state with a deeper
+  // stack cannot happen and is dropped instead of reported.
+  bool deeperIsInfeasible = false;
   // A declared capacity of the event queue: an event that does not fit
   // stops the agent with a fault (as the generated code does). Percept
   // events are explored only with a capacity: the environment may change a

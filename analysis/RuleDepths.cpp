@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "analysis/Rules.h"
+#include "analysis/Shrinking.h"
 #include "analysis/TermFlows.h"
-#include "frontend/AstWalk.h"
 
 namespace aslc::analysis {
 
@@ -94,14 +94,6 @@ class Cycles {
   RuleDepths out_;
 };
 
-// Whether `part` is a variable inside `whole` (and not `whole` itself).
-bool properPart(const Term& whole, const std::string& part) {
-  if (whole.as<Variable>()) return false;
-  bool found = false;
-  forEachVariable(whole, [&](const std::string& name, SourceRange) { found = found || name == part; });
-  return found;
-}
-
 // The depth argument `k` gives `rule`, a rule that calls only itself, if
 // every recursive call passes a proper part of the head's argument k and
 // every other call passes it ground: from an argument of W cells, each
@@ -138,7 +130,7 @@ std::optional<unsigned> shrinkingDepth(const Program& program, const TermWidths&
       auto it = widths.clauses[clause].variables.find(v.name);
       return it == widths.clauses[clause].variables.end() ? 1u : it->second.cells;
     });
-    deepest = std::max(deepest, cells >= smallest ? (cells - smallest) / shrink + 2 : 1u);
+    deepest = std::max(deepest, nestedCalls(cells, smallest, shrink));
   }
   return deepest;
 }

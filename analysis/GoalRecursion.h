@@ -1,0 +1,23 @@
+// A goal whose plans post it again before they end stacks a frame per
+// round. When an argument shrinks at every such post, its size bounds the
+// rounds (docs/bounds.md, "Intention stack").
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "analysis/PlanSteps.h"
+#include "analysis/Program.h"
+#include "analysis/TermWidths.h"
+
+namespace aslc::analysis {
+
+// The most frames of `goal` (an achievement goal) one intention can hold at
+// once, if some argument is ground at every post, every post from the
+// goal's own plans (tail calls too) passes a proper part of the trigger's
+// argument there (`+!walk([_ | T]) <- !walk(T); ...`), and the others pass
+// at most W cells; none otherwise.
+std::optional<unsigned> recursionFrames(const Program& program, const std::vector<PlanCode>& code,
+                                        const TermWidths& widths, const TriggerKey& goal);
+
+}  // namespace aslc::analysis
