@@ -168,7 +168,7 @@ std::optional<unsigned> structuralStackDepth(const Program& program, const std::
     for (std::size_t k = start; k + 1 < walk.size(); ++k) {
       report.note(taken[k]->site, "'" + nodes[walk[k]].str() + "' pushes '" + taken[k]->to.str() + "' here, with " + taken[k]->how);
     }
-    report.note({}, "only a '!g' that is the last formula of a plan for the same goal runs in constant stack, if it binds none of the plan's unbound trigger variables; a goal that posts itself with a proper part of a ground trigger argument (a list's tail) stacks as many frames as that argument allows");
+    report.note({}, "only a '!g' that is the last formula of a plan for the same goal runs in constant stack, if it binds none of the plan's unbound trigger variables; a goal that posts itself with a proper part of a ground trigger argument (a list's tail), or with 'N - c' under a context 'N > L', stacks as many frames as that allows");
     return std::nullopt;
   }
   unsigned deepest = 0;

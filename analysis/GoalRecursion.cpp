@@ -1,6 +1,8 @@
 #include "analysis/GoalRecursion.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 
 #include "analysis/Shrinking.h"
 
@@ -10,42 +12,123 @@ using namespace ast;
 
 namespace {
 
-// The bound argument `k` gives, if it shrinks at every post from the goal's
-// own plans.
-std::optional<unsigned> framesThrough(const Program& program, const std::vector<PlanCode>& code,
+// The posts of `goal`, and whether each comes from one of the goal's own
+// plans as a `!g` (a tail call or not: it stays on the same intention).
+template <typename Visit>
+void forEachPost(const std::vector<PlanCode>& code, const TriggerKey& goal, Visit&& visit) {
+  for (const PlanCode& plan : code) {
+    for (const Step& step : plan.steps) {
+      if (step.kind != StepKind::Achieve && step.kind != StepKind::AchieveAsync) continue;
+      if (!step.event || *step.event != goal) continue;
+      visit(plan, *step.formula->term->as<Literal>(), plan.trigger == goal && step.kind == StepKind::Achieve);
+    }
+  }
+}
+
+// Argument `k` shrinks as a term: each round passes a proper part of the
+// trigger's argument, which is ground at every post.
+std::optional<unsigned> shrinkingTerm(const Program& program, const std::vector<PlanCode>& code,
                                       const TermWidths& widths, const TriggerKey& goal, std::size_t k) {
   const Agent& agent = program.agent();
   auto ground = program.groundArguments().find({goal.type, goal.signature});
   if (ground == program.groundArguments().end() || !ground->second[k]) return std::nullopt;
   unsigned shrink = kMaxTermCells, smallest = kMaxTermCells, widest = 0;
-  for (const PlanCode& plan : code) {
-    bool own = plan.trigger == goal;
-    const auto* trigger = agent.plans[plan.planIndex].trigger.literal->as<Literal>();
-    bool recurses = false;
-    for (const Step& step : plan.steps) {
-      if (step.kind != StepKind::Achieve && step.kind != StepKind::AchieveAsync) continue;
-      if (!step.event || *step.event != goal) continue;
-      const auto* posted = step.formula->term->as<Literal>();
-      const Term& arg = *posted->args[k];
-      if (own && step.kind == StepKind::Achieve) {
-        const auto* part = arg.as<Variable>();
-        if (!part || part->anonymous() || !properPart(*trigger->args[k], part->name)) return std::nullopt;
-        recurses = true;
-      } else {
-        widest = std::max(widest, widths.cellsIn(arg, plan.planIndex));  // a new round: an outside post or `!!`
-      }
+  bool ok = true;
+  forEachPost(code, goal, [&](const PlanCode& plan, const Literal& posted, bool round) {
+    const Term& arg = *posted.args[k];
+    if (!round) {
+      widest = std::max(widest, widths.cellsIn(arg, plan.planIndex));  // a new chain: an outside post or `!!`
+      return;
     }
-    if (recurses) {
-      unsigned cells = cellsOf(*trigger->args[k]);
-      shrink = std::min(shrink, cells - 1);
-      smallest = std::min(smallest, cells);
-    }
-  }
+    const Term& pattern = *agent.plans[plan.planIndex].trigger.literal->as<Literal>()->args[k];
+    const auto* part = arg.as<Variable>();
+    ok = ok && part && !part->anonymous() && properPart(pattern, part->name);
+    shrink = std::min(shrink, cellsOf(pattern) - 1);
+    smallest = std::min(smallest, cellsOf(pattern));
+  });
+  if (!ok) return std::nullopt;
   for (const InitialGoal& g : agent.initialGoals) {
     const auto* l = g.literal->as<Literal>();
     if (l && signatureOf(*l) == goal.signature) widest = std::max(widest, cellsOf(*l->args[k]));
   }
   return nestedCalls(widest, smallest, shrink);
+}
+
+std::optional<std::int64_t> integerConstant(const Term& t) {
+  if (const auto* n = t.as<Number>(); n && n->isInteger) return static_cast<std::int64_t>(n->value);
+  if (const auto* u = t.as<Unary>(); u && u->op == UnaryOp::Negate) {
+    if (auto v = integerConstant(*u->operand)) return -*v;
+  }
+  return std::nullopt;
+}
+
+// The least value of `name` a context lets through, from relations with an
+// integer of its top-level `&` (`N > 0` lets 1 through, `N >= 1` too).
+std::optional<std::int64_t> lowerBound(const Term* context, const std::string& name) {
+  if (!context) return std::nullopt;
+  const auto* b = context->as<Binary>();
+  if (!b) return std::nullopt;
+  if (b->op == BinaryOp::And) {
+    auto l = lowerBound(b->lhs.get(), name), r = lowerBound(b->rhs.get(), name);
+    if (l && r) return std::max(*l, *r);
+    return l ? l : r;
+  }
+  auto isName = [&](const Term& t) {
+    const auto* v = t.as<Variable>();
+    return v && v->name == name;
+  };
+  auto bound = [&](const Term& var, const Term& value, bool strict) -> std::optional<std::int64_t> {
+    auto c = integerConstant(value);
+    if (!isName(var) || !c) return std::nullopt;
+    return strict ? *c + 1 : *c;
+  };
+  switch (b->op) {
+    case BinaryOp::Greater: return bound(*b->lhs, *b->rhs, true);
+    case BinaryOp::GreaterEqual: return bound(*b->lhs, *b->rhs, false);
+    case BinaryOp::Less: return bound(*b->rhs, *b->lhs, true);
+    case BinaryOp::LessEqual: return bound(*b->rhs, *b->lhs, false);
+    default: return std::nullopt;
+  }
+}
+
+// Argument `k` counts down: each round passes `N - c` (c >= 1) for the
+// trigger's variable N, under a context that needs N >= some L, and every
+// other post passes an integer: the rounds are the steps from the largest
+// of those down to L.
+std::optional<unsigned> countingDown(const Program& program, const std::vector<PlanCode>& code,
+                                     const TriggerKey& goal, std::size_t k) {
+  const Agent& agent = program.agent();
+  std::optional<std::int64_t> largest, least;
+  std::int64_t step = std::numeric_limits<std::int64_t>::max();
+  bool ok = true;
+  auto outside = [&](const Term& arg) {
+    auto c = integerConstant(arg);
+    ok = ok && c;
+    if (c) largest = std::max(largest.value_or(*c), *c);
+  };
+  forEachPost(code, goal, [&](const PlanCode& plan, const Literal& posted, bool round) {
+    if (!round) return outside(*posted.args[k]);
+    const Plan& p = agent.plans[plan.planIndex];
+    const auto* counter = p.trigger.literal->as<Literal>()->args[k]->as<Variable>();
+    const auto* minus = posted.args[k]->as<Binary>();
+    std::optional<std::int64_t> by, from;
+    if (minus && minus->op == BinaryOp::Subtract) by = integerConstant(*minus->rhs);
+    if (counter) from = lowerBound(p.context.get(), counter->name);
+    const auto* left = minus ? minus->lhs->as<Variable>() : nullptr;
+    ok = ok && counter && by && *by >= 1 && from && left && left->name == counter->name;
+    if (!ok) return;
+    step = std::min(step, *by);
+    least = std::min(least.value_or(*from), *from);
+  });
+  for (const InitialGoal& g : agent.initialGoals) {
+    const auto* l = g.literal->as<Literal>();
+    if (l && signatureOf(*l) == goal.signature) outside(*l->args[k]);
+  }
+  if (!ok || !largest || !least) return std::nullopt;
+  if (*largest < *least) return 1u;
+  std::int64_t frames = (*largest - *least) / step + 2;
+  if (frames > std::numeric_limits<unsigned>::max() / 2) return std::nullopt;
+  return static_cast<unsigned>(frames);
 }
 
 }  // namespace
@@ -55,8 +138,9 @@ std::optional<unsigned> recursionFrames(const Program& program, const std::vecto
   if (goal.op != TriggerOp::Add || goal.type != TriggerType::Achieve) return std::nullopt;
   std::optional<unsigned> best;
   for (std::size_t k = 0; k < goal.signature.arity; ++k) {
-    auto frames = framesThrough(program, code, widths, goal, k);
-    if (frames && (!best || *frames < *best)) best = frames;
+    for (auto frames : {shrinkingTerm(program, code, widths, goal, k), countingDown(program, code, goal, k)}) {
+      if (frames && (!best || *frames < *best)) best = frames;
+    }
   }
   return best;
 }

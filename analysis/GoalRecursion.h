@@ -13,10 +13,11 @@
 namespace aslc::analysis {
 
 // The most frames of `goal` (an achievement goal) one intention can hold at
-// once, if some argument is ground at every post, every post from the
-// goal's own plans (tail calls too) passes a proper part of the trigger's
-// argument there (`+!walk([_ | T]) <- !walk(T); ...`), and the others pass
-// at most W cells; none otherwise.
+// once, if at some argument every post from the goal's own plans (tail
+// calls too) passes a proper part of the ground trigger argument
+// (`+!walk([_ | T]) <- !walk(T); ...`), or `N - c` for the trigger's N
+// under a context `N > L` while the other posts pass integers
+// (`+!down(N) : N > 0 <- !down(N - 1); ...`); none otherwise.
 std::optional<unsigned> recursionFrames(const Program& program, const std::vector<PlanCode>& code,
                                         const TermWidths& widths, const TriggerKey& goal);
 

@@ -6,5 +6,5 @@
 +!main <- !find(0, R); .print(R).
 +!find(N, R) : N < 2 <- !find(N + 1, R).
 // expected-error@-1:25 {{the intention stack is unbounded: '+!find/2' can run again before its plan ends, through '!find'}}
-// expected-note@* {{only a '!g' that is the last formula of a plan for the same goal runs in constant stack, if it binds none of the plan's unbound trigger variables; a goal that posts itself with a proper part of a ground trigger argument (a list's tail) stacks as many frames as that argument allows}}
+// expected-note@* {{only a '!g' that is the last formula of a plan for the same goal runs in constant stack, if it binds none of the plan's unbound trigger variables; a goal that posts itself with a proper part of a ground trigger argument (a list's tail), or with 'N - c' under a context 'N > L', stacks as many frames as that allows}}
 +!find(N, N).
