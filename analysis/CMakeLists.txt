@@ -13,6 +13,7 @@ aslc_library(aslc_analysis
   Report.cpp
   RuleDepths.cpp
   Rules.cpp
+  Shrinking.cpp
   TermFlows.cpp
   TermWidths.cpp
   NameAndTypeCheck.cpp

@@ -54,43 +54,6 @@ std::optional<unsigned> shrinkingTerm(const Program& program, const std::vector<
   return nestedCalls(widest, smallest, shrink);
 }
 
-std::optional<std::int64_t> integerConstant(const Term& t) {
-  if (const auto* n = t.as<Number>(); n && n->isInteger) return static_cast<std::int64_t>(n->value);
-  if (const auto* u = t.as<Unary>(); u && u->op == UnaryOp::Negate) {
-    if (auto v = integerConstant(*u->operand)) return -*v;
-  }
-  return std::nullopt;
-}
-
-// The least value of `name` a context lets through, from relations with an
-// integer of its top-level `&` (`N > 0` lets 1 through, `N >= 1` too).
-std::optional<std::int64_t> lowerBound(const Term* context, const std::string& name) {
-  if (!context) return std::nullopt;
-  const auto* b = context->as<Binary>();
-  if (!b) return std::nullopt;
-  if (b->op == BinaryOp::And) {
-    auto l = lowerBound(b->lhs.get(), name), r = lowerBound(b->rhs.get(), name);
-    if (l && r) return std::max(*l, *r);
-    return l ? l : r;
-  }
-  auto isName = [&](const Term& t) {
-    const auto* v = t.as<Variable>();
-    return v && v->name == name;
-  };
-  auto bound = [&](const Term& var, const Term& value, bool strict) -> std::optional<std::int64_t> {
-    auto c = integerConstant(value);
-    if (!isName(var) || !c) return std::nullopt;
-    return strict ? *c + 1 : *c;
-  };
-  switch (b->op) {
-    case BinaryOp::Greater: return bound(*b->lhs, *b->rhs, true);
-    case BinaryOp::GreaterEqual: return bound(*b->lhs, *b->rhs, false);
-    case BinaryOp::Less: return bound(*b->rhs, *b->lhs, true);
-    case BinaryOp::LessEqual: return bound(*b->rhs, *b->lhs, false);
-    default: return std::nullopt;
-  }
-}
-
 // Argument `k` counts down: each round passes `N - c` (c >= 1) for the
 // trigger's variable N, under a context that needs N >= some L, and every
 // other post passes an integer: the rounds are the steps from the largest
@@ -125,10 +88,7 @@ std::optional<unsigned> countingDown(const Program& program, const std::vector<P
     if (l && signatureOf(*l) == goal.signature) outside(*l->args[k]);
   }
   if (!ok || !largest || !least) return std::nullopt;
-  if (*largest < *least) return 1u;
-  std::int64_t frames = (*largest - *least) / step + 2;
-  if (frames > std::numeric_limits<unsigned>::max() / 2) return std::nullopt;
-  return static_cast<unsigned>(frames);
+  return countedCalls(*largest, *least, step);
 }
 
 }  // namespace

@@ -54,6 +54,7 @@ std::string jsonList(const std::vector<std::string>& items) {
 std::string depthWhy(const RuleDepth& d) {
   switch (d.source) {
     case RuleDepth::Source::ShrinkingArgument: return "argument " + std::to_string(d.argument + 1) + " shrinks";
+    case RuleDepth::Source::CountingArgument: return "argument " + std::to_string(d.argument + 1) + " counts down";
     case RuleDepth::Source::Declared: return "declared";
     case RuleDepth::Source::Assumed: return "assumed";
     case RuleDepth::Source::NotRecursive: break;

@@ -1,6 +1,7 @@
 #include "analysis/RuleDepths.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <optional>
 
@@ -135,6 +136,60 @@ std::optional<unsigned> shrinkingDepth(const Program& program, const TermWidths&
   return deepest;
 }
 
+// The parts of a clause body's top-level `&`, in order.
+void conjuncts(const Term& t, std::vector<const Term*>& out) {
+  if (const auto* b = t.as<Binary>(); b && b->op == BinaryOp::And) {
+    conjuncts(*b->lhs, out);
+    conjuncts(*b->rhs, out);
+    return;
+  }
+  out.push_back(&t);
+}
+
+// The depth argument `k` gives `rule` if it counts down: every recursive
+// call passes `N - c` (c >= 1) for the head's variable N after a part of
+// the body that needs N >= L, and every other call passes an integer.
+std::optional<unsigned> countingDepth(const Program& program, const TermFlows& flows, const Signature& rule,
+                                      std::size_t k) {
+  const Agent& agent = program.agent();
+  std::optional<std::int64_t> largest, least;
+  std::int64_t step = INT64_MAX;
+  bool ok = true;
+  std::vector<std::size_t> clauses = rulesOf(agent).at(rule);
+  for (std::size_t c : clauses) {
+    const auto* counter = agent.rules[c].head->as<Literal>()->args[k]->as<Variable>();
+    std::vector<const Term*> parts;
+    conjuncts(*agent.rules[c].body, parts);
+    std::optional<std::int64_t> guard;
+    for (const Term* part : parts) {
+      forEachCall(*part, [&](const Literal& call) {
+        if (signatureOf(call) != rule) return;
+        const auto* minus = call.args[k]->as<Binary>();
+        std::optional<std::int64_t> by;
+        if (minus && minus->op == BinaryOp::Subtract) by = integerConstant(*minus->rhs);
+        const auto* left = minus ? minus->lhs->as<Variable>() : nullptr;
+        ok = ok && counter && guard && by && *by >= 1 && left && left->name == counter->name;
+        if (!ok) return;
+        step = std::min(step, *by);
+        least = std::min(least.value_or(*guard), *guard);
+      });
+      // What this part needs holds for the calls after it.
+      if (counter) {
+        if (auto at = lowerBound(part, counter->name)) guard = std::max(guard.value_or(*at), *at);
+      }
+    }
+  }
+  for (const Use& u : flows.uses) {
+    if (!u.writes || u.channel != Channel{Flow::RuleCall, rule}) continue;
+    if (u.plan >= agent.plans.size() && signatureOf(*agent.rules[u.plan - agent.plans.size()].head->as<Literal>()) == rule) continue;
+    auto value = integerConstant(*u.literal->args[k]);
+    if (!value) return std::nullopt;
+    largest = std::max(largest.value_or(*value), *value);
+  }
+  if (!ok || !least) return std::nullopt;
+  return largest ? countedCalls(*largest, *least, step) : std::optional<unsigned>(1u);
+}
+
 }  // namespace
 
 RuleDepths computeRuleDepths(const Program& program, const TermWidths& widths, const Declarations& declarations,
@@ -168,13 +223,14 @@ RuleDepths computeRuleDepths(const Program& program, const TermWidths& widths, c
     if (d.source == RuleDepth::Source::Declared) continue;
     if (members.size() == 1) {
       for (std::size_t k = 0; k < members[0].arity; ++k) {
-        auto depth = shrinkingDepth(program, widths, flows, members[0], k);
-        if (depth && (d.source != RuleDepth::Source::ShrinkingArgument || *depth < d.depth)) {
-          d = {*depth, RuleDepth::Source::ShrinkingArgument, k};
+        using Source = RuleDepth::Source;
+        for (auto [depth, source] : {std::pair{shrinkingDepth(program, widths, flows, members[0], k), Source::ShrinkingArgument},
+                                     std::pair{countingDepth(program, flows, members[0], k), Source::CountingArgument}}) {
+          if (depth && (d.source == Source::NotRecursive || *depth < d.depth)) d = {*depth, source, k};
         }
       }
     }
-    if (d.source == RuleDepth::Source::ShrinkingArgument) continue;
+    if (d.source != RuleDepth::Source::NotRecursive) continue;
     d = {kAssumedRuleDepth, RuleDepth::Source::Assumed, 0};
     const Rule& first = agent.rules[rules.at(members[0]).front()];
     diags.report(DiagId::AssumedRuleDepth, first.head->range, {members[0].str(), std::to_string(kAssumedRuleDepth)})

@@ -19,10 +19,10 @@ namespace aslc::analysis {
 inline constexpr unsigned kAssumedRuleDepth = 8;
 
 struct RuleDepth {
-  enum class Source { NotRecursive, ShrinkingArgument, Declared, Assumed };
+  enum class Source { NotRecursive, ShrinkingArgument, CountingArgument, Declared, Assumed };
   unsigned depth = 1;  // activations of the cycle's rules at once
   Source source = Source::NotRecursive;
-  std::size_t argument = 0;  // ShrinkingArgument: the argument (from 0) each recursive call passes a part of
+  std::size_t argument = 0;  // Shrinking/CountingArgument: the argument (from 0) that bounds the recursion
 };
 
 // The rule predicates' cycles (strongly connected components of "a clause
@@ -37,7 +37,9 @@ struct RuleDepths {
 // Depths: declared (`{ depth(len/2, N) }`); else, for a rule that calls
 // only itself, from an argument that every recursive call passes a proper
 // part of and every other call passes ground (its cells bound the
-// recursion); else kAssumedRuleDepth (reported as assumed-rule-depth).
+// recursion), or one that every recursive call passes as `N - c` after a
+// part of the body that needs N >= L while the other calls pass integers;
+// else kAssumedRuleDepth (reported as assumed-rule-depth).
 RuleDepths computeRuleDepths(const Program& program, const TermWidths& widths, const Declarations& declarations,
                              DiagnosticEngine& diags);
 

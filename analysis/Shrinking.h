@@ -1,8 +1,11 @@
 // A recursion that passes a proper part of one of its arguments at each
-// call nests no deeper than that argument's cells allow: the arithmetic
-// the rule and goal recursion bounds share (docs/bounds.md).
+// call nests no deeper than that argument's cells allow, and one that
+// counts an argument down under a guard no deeper than the count: what the
+// rule and goal recursion bounds share (docs/bounds.md).
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "frontend/Ast.h"
@@ -26,5 +29,18 @@ inline bool properPart(const ast::Term& whole, const std::string& part) {
 inline unsigned nestedCalls(unsigned cells, unsigned smallest, unsigned shrink) {
   return cells >= smallest ? (cells - smallest) / shrink + 2 : 1;
 }
+
+// How many calls nest counting down by at least `step` from at most
+// `largest` when only values of at least `least` recurse (the recursing
+// calls, then the last); none if that is more than anything can hold.
+std::optional<unsigned> countedCalls(std::int64_t largest, std::int64_t least, std::int64_t step);
+
+// An integer literal, negated or not.
+std::optional<std::int64_t> integerConstant(const ast::Term& t);
+
+// The least value of the variable `name` that a conjunction of relations
+// with integers lets through (`N > 0` and `N >= 1` both let 1 through);
+// none if no top-level relation of `context` bounds it from below.
+std::optional<std::int64_t> lowerBound(const ast::Term* context, const std::string& name);
 
 }  // namespace aslc::analysis

@@ -1,7 +1,8 @@
-// A recursive rule whose recursion no argument bounds (count/2 counts a
-// number down; the term N - 1 is not a part of N) is assumed to nest 8
-// deep: a warning, with the directive that sets the depth. A rule that
-// recurses on a proper part of a ground argument (len/2) and one with a
+// A recursive rule whose recursion no argument bounds is assumed to nest 8
+// deep: a warning, with the directive that sets the depth. count/1 counts
+// down, but from a value the analysis does not know (a belief's); a rule
+// that recurses on a proper part of a ground argument (len/2), one that
+// counts down from an integer under a guard (steps/1), and one with a
 // declared depth (down/1) get none; a malformed depth directive is an
 // error.
 { depth(down/1, 4) }
@@ -15,5 +16,8 @@ len([], 0).
 len([_ | T], N) :- len(T, M) & N = M + 1.
 down(0).
 down(N) :- N > 0 & down(N - 1).
+steps(0).
+steps(N) :- N >= 1 & steps(N - 1).
+start(3).
 !main.
-+!main : count(3) & len([a], L) & down(2) <- .print(L).
++!main : start(S) & count(S) & len([a], L) & down(2) & steps(4) <- .print(L).
