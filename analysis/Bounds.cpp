@@ -136,8 +136,11 @@ std::optional<unsigned> structuralStackDepth(const Program& program, const std::
       unsigned& slot = isHandler ? handler : callee;
       slot = std::max(slot, frames[index[e.to]]);
     }
+    // A goal that posts itself: each round below the deepest is a frame,
+    // and a failure plan may stand on top of each (a failed -!g plan fails
+    // the round below, whose own -!g plan then runs on top of it all).
     auto extra = rounds.find(nodes[i]);
-    frames[i] = 1 + callee + handler + (extra == rounds.end() ? 0 : extra->second);
+    frames[i] = 1 + callee + handler + (extra == rounds.end() ? 0 : extra->second * (1 + handler));
     for (std::size_t caller : callers[i]) {
       if (--pending[caller] == 0) ready.push_back(caller);
     }
@@ -454,7 +457,7 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   // belief bounds bound.
   for (const PlanCode& plan : code) {
     std::size_t cells = widths.frames[plan.planIndex].cells;
-    for (const ForLoop& loop : forLoops(program.agent().plans[plan.planIndex], cells, program, b.beliefs)) {
+    for (const ForLoop& loop : forLoops(program.agent().plans[plan.planIndex], widths.frames[plan.planIndex], program, b.beliefs)) {
       cells += loop.cells();
     }
     b.frameCells = std::max(b.frameCells, static_cast<unsigned>(cells));

@@ -90,7 +90,7 @@ void outsideLoops(const Body& body, Fn&& fn) {
 
 }  // namespace
 
-std::vector<ForLoop> forLoops(const Plan& plan, std::size_t variables, const Program& program,
+std::vector<ForLoop> forLoops(const Plan& plan, const FrameLayout& frame, const Program& program,
                               const std::vector<BeliefBound>& beliefs) {
   std::vector<ForLoop> loops;
   if (!plan.body) return loops;
@@ -105,7 +105,7 @@ std::vector<ForLoop> forLoops(const Plan& plan, std::size_t variables, const Pro
   std::vector<const Formula*> all;
   forEachFor(*plan.body, [&](const Formula& f) { all.push_back(&f); });
   Counter counter(program, beliefs);
-  auto offset = static_cast<unsigned>(variables);
+  unsigned offset = frame.cells;
   forEachFor(*plan.body, [&](const Formula& f) {
     // Bound before the loop: used before it outside the loops, or earlier in
     // a loop around it.
@@ -135,6 +135,7 @@ std::vector<ForLoop> forLoops(const Plan& plan, std::size_t variables, const Pro
     });
     loop.locals.assign(locals.begin(), locals.end());
     loop.stored.assign(stored.begin(), stored.end());
+    for (const std::string& name : loop.stored) loop.solutionCells += frame.variables.at(name).cells;
     offset += loop.cells();
     loops.push_back(std::move(loop));
   });

@@ -22,12 +22,14 @@ struct ForLoop {
   unsigned offset = 0;                 // its first cell in the frame: the loop's state
   unsigned capacity = 0;               // solutions kept
   std::vector<std::string> stored;     // what a solution binds: variables first used in the loop, named in its query
+  unsigned solutionCells = 0;          // a solution keeps each stored variable's room, one after another
   std::vector<std::string> locals;     // every variable first used in the loop: unbound before each iteration
-  unsigned cells() const { return 1 + capacity * static_cast<unsigned>(stored.size()); }
+  unsigned cells() const { return 1 + capacity * solutionCells; }
 };
 
-// The plan's loops in source order; the first starts after its `variables`.
-std::vector<ForLoop> forLoops(const ast::Plan& plan, std::size_t variables, const Program& program,
+// The plan's loops in source order; the first starts after the variables
+// of `frame` (the plan's layout, whose rooms the solutions keep).
+std::vector<ForLoop> forLoops(const ast::Plan& plan, const FrameLayout& frame, const Program& program,
                               const std::vector<BeliefBound>& beliefs);
 
 }  // namespace aslc::analysis

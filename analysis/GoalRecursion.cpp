@@ -12,8 +12,8 @@ using namespace ast;
 
 namespace {
 
-// The posts of `goal`, and whether each comes from one of the goal's own
-// plans as a `!g` (a tail call or not: it stays on the same intention).
+// The posts of `goal`, each with whether it is a round: a `!g` (a tail call
+// or not) from one of the goal's own plans, on the same intention.
 template <typename Visit>
 void forEachPost(const std::vector<PlanCode>& code, const TriggerKey& goal, Visit&& visit) {
   for (const PlanCode& plan : code) {
@@ -43,6 +43,7 @@ std::optional<unsigned> shrinkingTerm(const Program& program, const std::vector<
     const Term& pattern = *agent.plans[plan.planIndex].trigger.literal->as<Literal>()->args[k];
     const auto* part = arg.as<Variable>();
     ok = ok && part && !part->anonymous() && properPart(pattern, part->name);
+    if (!ok) return;
     shrink = std::min(shrink, cellsOf(pattern) - 1);
     smallest = std::min(smallest, cellsOf(pattern));
   });
@@ -78,7 +79,7 @@ std::optional<unsigned> countingDown(const Program& program, const std::vector<P
     if (minus && minus->op == BinaryOp::Subtract) by = integerConstant(*minus->rhs);
     if (counter) from = lowerBound(p.context.get(), counter->name);
     const auto* left = minus ? minus->lhs->as<Variable>() : nullptr;
-    ok = ok && counter && by && *by >= 1 && from && left && left->name == counter->name;
+    ok = ok && counter && by && from && countsDown(*from, *by) && left && left->name == counter->name;
     if (!ok) return;
     step = std::min(step, *by);
     least = std::min(least.value_or(*from), *from);

@@ -95,6 +95,12 @@ class Cycles {
   RuleDepths out_;
 };
 
+// Whether the call `u` is in a clause of `rule` itself (a recursive call).
+bool inClauseOf(const Agent& agent, const Use& u, const Signature& rule) {
+  if (u.plan < agent.plans.size()) return false;
+  return signatureOf(*agent.rules[u.plan - agent.plans.size()].head->as<Literal>()) == rule;
+}
+
 // The depth argument `k` gives `rule`, a rule that calls only itself, if
 // every recursive call passes a proper part of the head's argument k and
 // every other call passes it ground: from an argument of W cells, each
@@ -123,13 +129,13 @@ std::optional<unsigned> shrinkingDepth(const Program& program, const TermWidths&
   unsigned deepest = 1;
   for (const Use& u : flows.uses) {
     if (!u.writes || u.channel != Channel{Flow::RuleCall, rule}) continue;
-    std::size_t clause = u.plan - agent.plans.size();
-    if (u.plan >= agent.plans.size() && signatureOf(*agent.rules[clause].head->as<Literal>()) == rule) continue;
+    if (inClauseOf(agent, u, rule)) continue;
     const Term& arg = *u.literal->args[k];
     if (!groundIn(arg, u.bound)) return std::nullopt;
     unsigned cells = u.plan < agent.plans.size() ? widths.cellsIn(arg, u.plan) : cellsOf(arg, [&](const Variable& v) {
-      auto it = widths.clauses[clause].variables.find(v.name);
-      return it == widths.clauses[clause].variables.end() ? 1u : it->second.cells;
+      const FrameLayout& clause = widths.clauses[u.plan - agent.plans.size()];
+      auto it = clause.variables.find(v.name);
+      return it == clause.variables.end() ? 1u : it->second.cells;
     });
     deepest = std::max(deepest, nestedCalls(cells, smallest, shrink));
   }
@@ -168,7 +174,7 @@ std::optional<unsigned> countingDepth(const Program& program, const TermFlows& f
         std::optional<std::int64_t> by;
         if (minus && minus->op == BinaryOp::Subtract) by = integerConstant(*minus->rhs);
         const auto* left = minus ? minus->lhs->as<Variable>() : nullptr;
-        ok = ok && counter && guard && by && *by >= 1 && left && left->name == counter->name;
+        ok = ok && counter && guard && by && countsDown(*guard, *by) && left && left->name == counter->name;
         if (!ok) return;
         step = std::min(step, *by);
         least = std::min(least.value_or(*guard), *guard);
@@ -181,7 +187,7 @@ std::optional<unsigned> countingDepth(const Program& program, const TermFlows& f
   }
   for (const Use& u : flows.uses) {
     if (!u.writes || u.channel != Channel{Flow::RuleCall, rule}) continue;
-    if (u.plan >= agent.plans.size() && signatureOf(*agent.rules[u.plan - agent.plans.size()].head->as<Literal>()) == rule) continue;
+    if (inClauseOf(agent, u, rule)) continue;
     auto value = integerConstant(*u.literal->args[k]);
     if (!value) return std::nullopt;
     largest = std::max(largest.value_or(*value), *value);
@@ -209,18 +215,18 @@ RuleDepths computeRuleDepths(const Program& program, const TermWidths& widths, c
       });
     }
   }
+  for (const auto& [sig, declared] : declarations.depths) {
+    if (!rules.contains(sig)) {
+      diags.report(DiagId::InvalidDeclaration, declared.range, {"'" + sig.str() + "' has no rules, so it has no depth to declare"});
+    }
+  }
   RuleDepths result = Cycles(calls).run();
   TermFlows flows = collectTermFlows(agent);
   for (std::size_t i = 0; i < result.depths.size(); ++i) {
     const std::vector<Signature>& members = result.members[i];
     RuleDepth& d = result.depths[i];
     if (members.size() == 1 && !callsItself.contains(members[0])) continue;
-    for (const Signature& m : members) {
-      if (auto it = declarations.depths.find(m); it != declarations.depths.end()) {
-        d = {std::max(d.source == RuleDepth::Source::Declared ? d.depth : 0u, it->second.value), RuleDepth::Source::Declared, 0};
-      }
-    }
-    if (d.source == RuleDepth::Source::Declared) continue;
+    // What the arguments prove comes first; a declaration stands in for it.
     if (members.size() == 1) {
       for (std::size_t k = 0; k < members[0].arity; ++k) {
         using Source = RuleDepth::Source;
@@ -231,6 +237,14 @@ RuleDepths computeRuleDepths(const Program& program, const TermWidths& widths, c
       }
     }
     if (d.source != RuleDepth::Source::NotRecursive) continue;
+    for (const Signature& m : members) {
+      auto declared = declarations.depths.find(m);
+      if (declared == declarations.depths.end()) continue;
+      if (d.source != RuleDepth::Source::Declared || declared->second.value > d.depth) {
+        d = {declared->second.value, RuleDepth::Source::Declared, 0};  // the largest of the cycle's
+      }
+    }
+    if (d.source == RuleDepth::Source::Declared) continue;
     d = {kAssumedRuleDepth, RuleDepth::Source::Assumed, 0};
     const Rule& first = agent.rules[rules.at(members[0]).front()];
     diags.report(DiagId::AssumedRuleDepth, first.head->range, {members[0].str(), std::to_string(kAssumedRuleDepth)})

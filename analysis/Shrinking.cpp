@@ -6,6 +6,24 @@ namespace aslc::analysis {
 
 using namespace ast;
 
+namespace {
+
+bool contains(const Term& t, const std::string& part) {
+  if (const auto* v = t.as<Variable>()) return v->name == part;
+  auto any = [&](const std::vector<TermPtr>& terms) {
+    return std::any_of(terms.begin(), terms.end(), [&](const TermPtr& x) { return contains(*x, part); });
+  };
+  if (const auto* l = t.as<Literal>()) return any(l->args);
+  if (const auto* l = t.as<List>()) return any(l->elements) || (l->tail && contains(*l->tail, part));
+  return false;
+}
+
+}  // namespace
+
+bool properPart(const Term& whole, const std::string& part) { return !whole.as<Variable>() && contains(whole, part); }
+
+bool countsDown(std::int64_t guard, std::int64_t step) { return step >= 1 && guard - step >= INT32_MIN; }
+
 std::optional<unsigned> countedCalls(std::int64_t largest, std::int64_t least, std::int64_t step) {
   if (largest < least) return 1u;
   std::int64_t calls = (largest - least) / step + 2;

@@ -9,18 +9,13 @@
 #include <string>
 
 #include "frontend/Ast.h"
-#include "frontend/AstWalk.h"
 
 namespace aslc::analysis {
 
-// Whether the variable `part` occurs inside `whole`, which is not `part`
-// itself: a value that matches `whole` is larger than the one `part` takes.
-inline bool properPart(const ast::Term& whole, const std::string& part) {
-  if (whole.as<ast::Variable>()) return false;
-  bool found = false;
-  ast::forEachVariable(whole, [&](const std::string& name, SourceRange) { found = found || name == part; });
-  return found;
-}
+// Whether the variable `part` is an argument or element somewhere inside
+// `whole`, a structure or list (annotations do not count: they take no
+// cells): a value that matches `whole` is larger than the one `part` takes.
+bool properPart(const ast::Term& whole, const std::string& part);
 
 // How many calls can nest from an argument of `cells` cells when a call
 // recurses only with at least `smallest` cells (its pattern's) and passes
@@ -29,6 +24,10 @@ inline bool properPart(const ast::Term& whole, const std::string& part) {
 inline unsigned nestedCalls(unsigned cells, unsigned smallest, unsigned shrink) {
   return cells >= smallest ? (cells - smallest) / shrink + 2 : 1;
 }
+
+// Whether a call that needs at least `guard` and passes `step` less goes
+// down without wrapping (the runtime's integers are 32 bits).
+bool countsDown(std::int64_t guard, std::int64_t step);
 
 // How many calls nest counting down by at least `step` from at most
 // `largest` when only values of at least `least` recurse (the recursing

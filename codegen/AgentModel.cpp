@@ -531,7 +531,7 @@ class Lowerer {
     if (plan.context) forEachVariable(*plan.context, add);
     if (plan.body) forEachVariable(*plan.body, add);
     m.variables = layout.cells;
-    loops_ = analysis::forLoops(plan, layout.cells, program_, bounds_.beliefs);
+    loops_ = analysis::forLoops(plan, layout, program_, bounds_.beliefs);
     for (const analysis::ForLoop& loop : loops_) m.loopCells += loop.cells();
     if (!kindOf(key)) unsupported(plan.trigger.range, "this trigger", "the profile check rejects it");
     if (const auto* l = plan.trigger.literal->as<Literal>()) {
@@ -642,15 +642,8 @@ class Lowerer {
         if (f.kind == FormulaKind::For) {
           auto loop = std::find_if(loops_.begin(), loops_.end(), [&](const analysis::ForLoop& l) { return l.formula == &f; });
           if (loop == loops_.end()) return;
-          LoopModel model{loop->offset, loop->capacity, {}};
-          for (const std::string& name : loop->stored) {
-            // A solution keeps one cell per variable.
-            if (vars.at(name).cells > 1) {
-              unsupported(step.range, "a 'for' loop whose variables can hold structures or lists",
-                          "a loop keeps one cell per variable and solution");
-            }
-            model.stored.push_back(vars.at(name).offset);
-          }
+          LoopModel model{loop->offset, loop->capacity, {}, loop->solutionCells};
+          for (const std::string& name : loop->stored) model.stored.push_back({vars.at(name).offset, vars.at(name).cells});
           for (const std::string& name : loop->locals) s.resetVars.push_back(vars.at(name).offset);
           s.loop = std::move(model);
         }

@@ -101,8 +101,12 @@ struct Query {
 // cell (the next solution + 1, 0 before the loop starts; the count), then
 // `capacity` solutions of the `stored` variables.
 struct LoopModel {
+  struct Stored {
+    std::uint32_t offset, cells;  // a variable's room in the frame
+  };
   std::uint32_t offset = 0, capacity = 0;
-  std::vector<std::uint32_t> stored;
+  std::vector<Stored> stored;       // kept per solution, rooms one after another
+  std::uint32_t solutionCells = 0;  // their sum
 };
 
 struct StepModel {

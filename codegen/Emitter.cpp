@@ -564,11 +564,17 @@ class Emitter {
     b_.CreateCall(rtFault_, {p, u32(kFaultTermTooLarge)});
     b_.CreateRet(u32(kStop));
     b_.SetInsertPoint(room);
-    auto width = static_cast<std::uint32_t>(loop.stored.size());
-    Value* base = b_.CreateAdd(u32(loop.offset + 1), b_.CreateMul(count, u32(width)));
-    for (std::uint32_t k = 0; k < width; ++k) {
-      b_.CreateMemCpy(cellAt(s, b_.CreateAdd(base, u32(k))), MaybeAlign(4), cellAt(s, u32(loop.stored[k])), MaybeAlign(4), 8);
-    }
+    // A solution: each stored variable's room, one after another.
+    auto keep = [&](Value* base, bool toSolution) {
+      std::uint32_t at = 0;
+      for (const LoopModel::Stored& v : loop.stored) {
+        Value* solution = cellAt(s, b_.CreateAdd(base, u32(at)));
+        Value* variable = cellAt(s, u32(v.offset));
+        b_.CreateMemCpy(toSolution ? solution : variable, MaybeAlign(4), toSolution ? variable : solution, MaybeAlign(4), 8 * v.cells);
+        at += v.cells;
+      }
+    };
+    keep(b_.CreateAdd(u32(loop.offset + 1), b_.CreateMul(count, u32(loop.solutionCells))), true);
     b_.CreateStore(b_.CreateAdd(count, u32(1)), countPtr);
     b_.CreateBr(goal.retry);
 
@@ -583,10 +589,7 @@ class Emitter {
     BasicBlock* done = block("for.done");
     b_.CreateCondBr(b_.CreateICmpULT(index, b_.CreateLoad(i32_, countPtr)), more, done);
     b_.SetInsertPoint(more);
-    base = b_.CreateAdd(u32(loop.offset + 1), b_.CreateMul(index, u32(width)));
-    for (std::uint32_t k = 0; k < width; ++k) {
-      b_.CreateMemCpy(cellAt(s, u32(loop.stored[k])), MaybeAlign(4), cellAt(s, b_.CreateAdd(base, u32(k))), MaybeAlign(4), 8);
-    }
+    keep(b_.CreateAdd(u32(loop.offset + 1), b_.CreateMul(index, u32(loop.solutionCells))), false);
     b_.CreateStore(b_.CreateAdd(index, u32(2)), nextPtr);
     retOutcome(pcPtr, step.onTrue, kContinue);
     b_.SetInsertPoint(done);

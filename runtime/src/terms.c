@@ -27,17 +27,18 @@ static aslc_cell make_float(float f) {
   return c;
 }
 
-/* x ** n for an integral exponent, by squaring (Jason computes a double). */
+/* x ** n for an integral exponent, by squaring in doubles and rounding
+ * once (Jason computes Math.pow in doubles). */
 static float power(float x, int32_t n) {
   bool invert = n < 0;
   uint32_t e = invert ? 0u - (uint32_t)n : (uint32_t)n;
-  float result = 1.0f;
+  double result = 1.0, square = x;
   while (e) {
-    if (e & 1u) result *= x;
-    x *= x;
+    if (e & 1u) result *= square;
+    square *= square;
     e >>= 1;
   }
-  return invert ? 1.0f / result : result;
+  return (float)(invert ? 1.0 / result : result);
 }
 
 static bool arithmetic(uint32_t op, const aslc_cell *a, const aslc_cell *b, aslc_cell *out) {
@@ -68,6 +69,14 @@ static bool arithmetic(uint32_t op, const aslc_cell *a, const aslc_cell *b, aslc
       return true;
     case ASLC_OP_POW: {
       float base = as_float(a), e = as_float(b);
+      if (e == 0.0f) {
+        *out = make_float(1.0f); /* Math.pow: even for a NaN base */
+        return true;
+      }
+      if (base != base || e != e) {
+        *out = make_float(__builtin_nanf(""));
+        return true;
+      }
       if (e >= 2147483648.0f || e <= -2147483648.0f) {
         /* An exponent this large is a whole (even) number: the result is
          * 0, 1 or infinity as Math.pow gives (NaN for 1 and an infinite one). */

@@ -802,6 +802,19 @@ TEST_F(RuntimeArith, PowerWithAFractionalExponentIsMathPowRoundedToAFloat) {
   EXPECT_TRUE(g_hooks.faults.empty());
 }
 
+// A whole exponent is squared in doubles and rounded once: Python's
+// math.pow(float32(1.0001), 10000) rounded to 32 bits is 2.718596935...
+// (squaring in floats gives 2.7180233). A NaN base gives NaN for any
+// exponent but 0, however large (Math.pow).
+TEST_F(RuntimeArith, PowerWithAWholeExponentIsRoundedOnce) {
+  auto power = [&](float x, float y) { return floatOf(eval(Op(ASLC_OP_POW, Float(x), Float(y)))); };
+  EXPECT_EQ(power(1.0001f, 10000.0f), 2.718596935272217f);
+  EXPECT_TRUE(std::isnan(power(NAN, 3e9f)));
+  EXPECT_TRUE(std::isnan(power(NAN, -3e9f)));
+  EXPECT_TRUE(std::isnan(power(NAN, 2.0f)));
+  EXPECT_EQ(power(2.0f, 1e10f), INFINITY);
+}
+
 // Java's special cases of Math.pow for a fractional exponent.
 TEST_F(RuntimeArith, PowerWithAFractionalExponentHasJavasSpecialCases) {
   auto power = [&](float x, float y) { return floatOf(eval(Op(ASLC_OP_POW, Float(x), Float(y)))); };

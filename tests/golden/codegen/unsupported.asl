@@ -1,7 +1,8 @@
 // Constructs inside the profile that code generation does not compile yet:
 // each is an error naming the construct, never a silent change. (Rules,
-// also beside beliefs of the same predicate, `for` loops, test-goal plans
-// and annotated beliefs compile: they are here to show they are no error.)
+// also beside beliefs of the same predicate, `for` loops (also over
+// structures), test-goal plans and annotated beliefs compile: they are here
+// to show they are no error.)
 near(X) :- X < 3.
 seen(1)[source(self)].
 !start.
@@ -12,11 +13,10 @@ seen(1)[source(self)].
 // expected-warning@-1:1 {{this plan can never run: nothing posts '+!g/1'}}
 seen(2).
 seen(Y) :- Y > 2.
-// A loop keeps one cell per variable and solution: 'P' can hold p(1, 2).
+// A loop keeps each variable's room per solution: 'P' can hold p(1, 2).
 pos(p(1, 2)).
 +!loop <- for (pos(P)) { .print(P) }.
 // expected-warning@-1:1 {{this plan can never run: nothing posts '+!loop/0'}}
-// expected-error@-2:11 {{a 'for' loop whose variables can hold structures or lists is not compiled yet: a loop keeps one cell per variable and solution}}
 // Annotations belong to beliefs, and what a belief can hold is counted
 // from the program's text.
 !tell[urgent].
