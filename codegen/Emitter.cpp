@@ -733,12 +733,20 @@ class Emitter {
         stringArray("atoms", m_.atoms), stringArray("strings", m_.strings),
         pool_, array("rules", ruleTy, rules), array("clauses", clauseTy, clauses), orNull(solver_),
         u32(m_.solver.cells), u32(m_.solver.nodes), u32(m_.solver.choices),
-        array("sites", siteTy, sites), u32(m_.sites.size()), annotations(),
+        array("sites", siteTy, sites), u32(m_.sites.size()), annotations(), power(),
     };
     std::vector<Type*> types;
     for (Constant* f : fields) types.push_back(f->getType());
     auto* programTy = StructType::create(c_, types, "aslc_program");
     program_ = constant("program", ConstantStruct::get(programTy, fields));
+  }
+
+  // aslc_rt_power where the program raises to a power, so that only such a
+  // program links it (and the double routines it computes with).
+  Constant* power() {
+    bool raises = std::any_of(m_.pool.begin(), m_.pool.end(), [](const auto& c) { return c.tag == kOp && c.value == kPow; });
+    if (!raises) return ConstantPointerNull::get(ptr_);
+    return declare("aslc_rt_power", Type::getFloatTy(c_), {Type::getFloatTy(c_), Type::getFloatTy(c_)});
   }
 
   // The implied annotation lists and the atom `source` (rt.h, aslc_annotations).

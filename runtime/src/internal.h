@@ -29,10 +29,9 @@ int32_t aslc_rt_build_args(const aslc_program *p, const aslc_cell *args, uint32_
  * be (terms.c). */
 bool aslc_rt_shares(const aslc_cell *args, uint32_t count, const aslc_cell *vars);
 
-/* Java's arithmetic on doubles, for 32-bit values (math.c): Math.pow for
- * an exponent that is not a whole number, `%` (exact, NaN for a zero
- * divisor), and the (int) cast (NaN 0, saturating). */
-float aslc_rt_power_fraction(float x, float y);
+/* Java's arithmetic on doubles, for 32-bit values (math.c): `%` (exact,
+ * NaN for a zero divisor) and the (int) cast (NaN 0, saturating); Math.pow
+ * is aslc_rt_power (rt.h). */
 float aslc_rt_float_mod(float x, float y);
 int32_t aslc_rt_float_to_int(float f);
 

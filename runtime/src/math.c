@@ -56,14 +56,41 @@ static float exp_to_float(double t) {
   return (float)(sum * double_of((uint64_t)(k + 1023) << 52));
 }
 
-float aslc_rt_power_fraction(float x, float y) {
-  if (x != x || y != y) return __builtin_nanf("");
+/* x ** n for a whole exponent, by squaring in doubles (rounded once). */
+static float whole_power(float x, int32_t n) {
+  bool invert = n < 0;
+  uint32_t e = invert ? 0u - (uint32_t)n : (uint32_t)n;
+  double result = 1.0, square = x;
+  while (e) {
+    if (e & 1u) result *= square;
+    square *= square;
+    e >>= 1;
+  }
+  return (float)(invert ? 1.0 / result : result);
+}
+
+static float fraction_power(float x, float y) {
   if (x == 0.0f || x == -__builtin_inff()) { /* Java: +0 or +inf, by the sign of y and of x */
     return (x == 0.0f) == (y > 0.0f) ? 0.0f : __builtin_inff();
   }
   if (x < 0.0f) return __builtin_nanf(""); /* a negative base has no real fractional power */
   if (x == __builtin_inff()) return y > 0.0f ? __builtin_inff() : 0.0f;
   return exp_to_float(y * log_positive(x));
+}
+
+float aslc_rt_power(float x, float y) {
+  if (y == 0.0f) return 1.0f; /* Math.pow: even for a NaN base */
+  if (x != x || y != y) return __builtin_nanf("");
+  if (y >= 2147483648.0f || y <= -2147483648.0f) {
+    /* An exponent this large is a whole (even) number: the result is 0, 1
+     * or infinity as Math.pow gives (NaN for 1 and an infinite one). */
+    float m = x < 0 ? -x : x;
+    bool infinite = y == __builtin_inff() || y == -__builtin_inff();
+    if (m == 1.0f) return infinite ? __builtin_nanf("") : 1.0f;
+    return (m > 1.0f) == (y > 0) ? __builtin_inff() : 0.0f;
+  }
+  int32_t n = (int32_t)y;
+  return (float)n == y ? whole_power(x, n) : fraction_power(x, y);
 }
 
 /* x = m 2^e, m a whole number below 2^24. */

@@ -228,7 +228,14 @@ struct aslc_program {
   const aslc_site *sites; /* none when no goal binds its caller's variables */
   uint32_t site_count;
   const aslc_annotations *annotations;
+  /* x ** y (math.c, aslc_rt_power): only a program that raises to a power
+   * links it, and with it the soft-float double routines it computes in. */
+  float (*power)(float x, float y);
 };
+
+/* Java's Math.pow for 32-bit values, computed in doubles and rounded once
+ * (math.c): what aslc_program.power points to in a program with `**`. */
+float aslc_rt_power(float x, float y);
 
 /* ------------------------------------------------------------- primitives */
 

@@ -27,21 +27,7 @@ static aslc_cell make_float(float f) {
   return c;
 }
 
-/* x ** n for an integral exponent, by squaring in doubles and rounding
- * once (Jason computes Math.pow in doubles). */
-static float power(float x, int32_t n) {
-  bool invert = n < 0;
-  uint32_t e = invert ? 0u - (uint32_t)n : (uint32_t)n;
-  double result = 1.0, square = x;
-  while (e) {
-    if (e & 1u) result *= square;
-    square *= square;
-    e >>= 1;
-  }
-  return (float)(invert ? 1.0 / result : result);
-}
-
-static bool arithmetic(uint32_t op, const aslc_cell *a, const aslc_cell *b, aslc_cell *out) {
+static bool arithmetic(const aslc_program *p, uint32_t op, const aslc_cell *a, const aslc_cell *b, aslc_cell *out) {
   if (!is_number(a) || (b && !is_number(b))) return false;
   bool ints = a->tag == ASLC_INT && (!b || b->tag == ASLC_INT);
   if (op == ASLC_OP_NEG) {
@@ -67,29 +53,10 @@ static bool arithmetic(uint32_t op, const aslc_cell *a, const aslc_cell *b, aslc
       if (!ints || y == 0) *out = make_float(aslc_rt_float_mod(as_float(a), as_float(b)));
       else *out = make_int(y == -1 ? 0 : x % y);
       return true;
-    case ASLC_OP_POW: {
-      float base = as_float(a), e = as_float(b);
-      if (e == 0.0f) {
-        *out = make_float(1.0f); /* Math.pow: even for a NaN base */
-        return true;
-      }
-      if (base != base || e != e) {
-        *out = make_float(__builtin_nanf(""));
-        return true;
-      }
-      if (e >= 2147483648.0f || e <= -2147483648.0f) {
-        /* An exponent this large is a whole (even) number: the result is
-         * 0, 1 or infinity as Math.pow gives (NaN for 1 and an infinite one). */
-        float m = base < 0 ? -base : base;
-        float inf = __builtin_inff();
-        bool infinite = e == inf || e == -inf;
-        *out = make_float(m == 1.0f ? (infinite ? __builtin_nanf("") : 1.0f) : (m > 1.0f) == (e > 0) ? inf : 0.0f);
-        return true;
-      }
-      int32_t n = (int32_t)e;
-      *out = make_float((float)n == e ? power(base, n) : aslc_rt_power_fraction(base, e));
+    case ASLC_OP_POW:
+      if (!p->power) return false; /* none: the program has no `**` */
+      *out = make_float(p->power(as_float(a), as_float(b)));
       return true;
-    }
     default: return false;
   }
 }
@@ -107,9 +74,9 @@ uint32_t aslc_rt_value(const aslc_program *p, const aslc_cell *t, const aslc_cel
       if (t->value > ASLC_OP_NEG) return false;
       aslc_cell a, b;
       if (!aslc_rt_value(p, t + 1, vars, &a)) return false;
-      if (t->arity == 1) return arithmetic(t->value, &a, 0, out);
+      if (t->arity == 1) return arithmetic(p, t->value, &a, 0, out);
       if (!aslc_rt_value(p, t + 1 + t[1].size, vars, &b)) return false;
-      return arithmetic(t->value, &a, &b, out);
+      return arithmetic(p, t->value, &a, &b, out);
     }
     case ASLC_INT:
     case ASLC_FLOAT:

@@ -21,6 +21,7 @@ set(codegen_tools
 set(codegen_tests
   ram-matches-analysis  # .data + .bss == ram_bytes; only storage objects in them
   thumb1-only           # rp2040: Thumb-1 instructions, v6S-M attributes, allowed imports
+  doubles-only-with-power  # rp2040: double routines only where the program has **
   host-object           # host: x86-64 relocatable, exports exactly P_init/P_step/P_stats
   header                # --emit=header: strict C11, the board's prototypes
   two-agents            # two agents in one program, stepped in turns

@@ -282,6 +282,7 @@ class Runtime : public ::testing::Test {
     };
     uint64_t frame = 8 + 8 * uint64_t{frameCells};
     prog.name = "agent";
+    prog.power = aslc_rt_power;
     prog.state = static_cast<aslc_state*>(region(32, "the state"));
     prog.events = static_cast<uint8_t*>(region(eventCapacity * (8 + 8 * uint64_t{eventCells}), "the events"));
     prog.run_queue = static_cast<uint16_t*>(region((2 * uint64_t{intentionCapacity} + 3) / 4 * 4, "the run queue"));
