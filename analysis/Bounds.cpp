@@ -312,7 +312,8 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
 
   Explorer explorer(program, sources, percepts);
   const std::vector<PlanCode>& code = explorer.plans();
-  TermWidths widths = computeTermWidths(program, percepts, diags, b.complete);
+  TermFlows flows = collectTermFlows(program.agent());
+  TermWidths widths = computeTermWidths(program, flows, percepts, diags, b.complete);
   for (const PlanCode& plan : code) {
     // Terms are built on the C stack while a formula runs; a frame keeps
     // only its variables.
@@ -329,7 +330,7 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   for (const Signature& p : percepts) b.eventCells = std::max(b.eventCells, static_cast<unsigned>(p.arity));
   std::vector<unsigned> clauseCells;
   for (const FrameLayout& clause : widths.clauses) clauseCells.push_back(clause.cells);
-  b.ruleDepths = computeRuleDepths(program, widths, declarations, diags);
+  b.ruleDepths = computeRuleDepths(program, flows, widths, declarations, diags);
   b.solver = solverSize(program, clauseCells, b.ruleDepths);
 
   ExplorationLimits limits;

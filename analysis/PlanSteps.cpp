@@ -132,17 +132,23 @@ std::set<std::string> openVariables(const Term& goal, const std::set<std::string
 
 }  // namespace
 
-void collectReads(const Term& expression, std::vector<Signature>& into) {
+void forEachQueried(const Term& expression, const std::function<void(const Literal&)>& visit) {
   if (const auto* b = expression.as<Binary>()) {
     if (b->op == BinaryOp::And || b->op == BinaryOp::Or) {
-      collectReads(*b->lhs, into);
-      collectReads(*b->rhs, into);
+      forEachQueried(*b->lhs, visit);
+      forEachQueried(*b->rhs, visit);
     }
   } else if (const auto* u = expression.as<Unary>()) {
-    if (u->op == UnaryOp::Not) collectReads(*u->operand, into);
+    if (u->op == UnaryOp::Not) forEachQueried(*u->operand, visit);
   } else if (const auto* l = expression.as<Literal>()) {
-    if (l->functorKind == FunctorKind::Atom || l->functorKind == FunctorKind::QuotedAtom) into.push_back(*signatureOf(*l));
+    visit(*l);
   }
+}
+
+void collectReads(const Term& expression, std::vector<Signature>& into) {
+  forEachQueried(expression, [&](const Literal& l) {
+    if (l.functorKind == FunctorKind::Atom || l.functorKind == FunctorKind::QuotedAtom) into.push_back(*signatureOf(l));
+  });
 }
 
 namespace {

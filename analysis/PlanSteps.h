@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -56,7 +57,10 @@ struct PlanCode {
 // `ground`: Program::groundArguments(), for what the trigger binds.
 PlanCode compilePlan(const ast::Plan& plan, std::size_t index, const TriggerKey& trigger, const GroundArguments& ground);
 
-// The beliefs an expression reads (literals under &, |, not).
+// The literals an expression queries (those under &, |, not), in order.
+void forEachQueried(const ast::Term& expression, const std::function<void(const ast::Literal&)>& visit);
+
+// The beliefs an expression reads (the named literals it queries).
 void collectReads(const ast::Term& expression, std::vector<Signature>& into);
 
 }  // namespace aslc::analysis

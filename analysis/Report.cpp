@@ -69,15 +69,20 @@ unsigned deepest(const RuleDepths& d) {
   return most;
 }
 
+// The rules of cycle `i`, by name.
+std::vector<std::string> cycleRules(const RuleDepths& d, std::size_t i) {
+  std::vector<std::string> names;
+  for (const Signature& m : d.members[i]) names.push_back(m.str());
+  return names;
+}
+
 // How deep each recursive cycle of rules nests: "; len/2 4 deep (argument 1 shrinks)".
 std::string recursion(const RuleDepths& d) {
   std::vector<std::string> cycles;
   for (std::size_t i = 0; i < d.depths.size(); ++i) {
     const RuleDepth& depth = d.depths[i];
     if (depth.source == RuleDepth::Source::NotRecursive) continue;
-    std::vector<std::string> names;
-    for (const Signature& m : d.members[i]) names.push_back(m.str());
-    cycles.push_back(join(names, " ") + " " + std::to_string(depth.depth) + " deep (" + depthWhy(depth) + ")");
+    cycles.push_back(join(cycleRules(d, i), " ") + " " + std::to_string(depth.depth) + " deep (" + depthWhy(depth) + ")");
   }
   return cycles.empty() ? "" : "; " + join(cycles, ", ");
 }
@@ -154,9 +159,7 @@ void printBoundsJson(const Bounds& b, const std::string& file, std::ostream& out
   for (std::size_t i = 0; i < b.ruleDepths.depths.size(); ++i) {
     const RuleDepth& d = b.ruleDepths.depths[i];
     if (d.source == RuleDepth::Source::NotRecursive) continue;
-    std::vector<std::string> names;
-    for (const Signature& m : b.ruleDepths.members[i]) names.push_back(m.str());
-    out << (first ? "" : ",") << "{\"rules\":" << jsonList(names) << ",\"depth\":" << d.depth
+    out << (first ? "" : ",") << "{\"rules\":" << jsonList(cycleRules(b.ruleDepths, i)) << ",\"depth\":" << d.depth
         << ",\"why\":" << jsonString(depthWhy(d)) << "}";
     first = false;
   }

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <functional>
 #include <optional>
 
+#include "analysis/PlanSteps.h"
 #include "analysis/Rules.h"
 #include "analysis/Shrinking.h"
 #include "analysis/TermFlows.h"
@@ -14,18 +14,6 @@ namespace aslc::analysis {
 using namespace ast;
 
 namespace {
-
-// The literals a clause body calls, under `&`, `|` and `not`.
-void forEachCall(const Term& t, const std::function<void(const Literal&)>& fn) {
-  if (const auto* b = t.as<Binary>(); b && (b->op == BinaryOp::And || b->op == BinaryOp::Or)) {
-    forEachCall(*b->lhs, fn);
-    forEachCall(*b->rhs, fn);
-  } else if (const auto* u = t.as<Unary>(); u && u->op == UnaryOp::Not) {
-    forEachCall(*u->operand, fn);
-  } else if (const auto* l = t.as<Literal>()) {
-    fn(*l);
-  }
-}
 
 // Strongly connected components of the rule call graph (Tarjan's, with an
 // explicit stack: a generated program may chain thousands of rules).
@@ -106,15 +94,13 @@ bool inClauseOf(const Agent& agent, const Use& u, const Signature& rule) {
 // every other call passes it ground: from an argument of W cells, each
 // recursive call passes at least `shrink` cells fewer, and a call recurses
 // only with at least `smallest` cells (the smallest recursive head).
-std::optional<unsigned> shrinkingDepth(const Program& program, const TermWidths& widths, const TermFlows& flows,
-                                       const Signature& rule, std::size_t k) {
-  const Agent& agent = program.agent();
-  std::vector<std::size_t> clauses = rulesOf(agent).at(rule);
+std::optional<unsigned> shrinkingDepth(const Agent& agent, const TermWidths& widths, const TermFlows& flows,
+                                       const Signature& rule, const std::vector<std::size_t>& clauses, std::size_t k) {
   unsigned shrink = kMaxTermCells, smallest = kMaxTermCells;
   for (std::size_t c : clauses) {
     const auto* head = agent.rules[c].head->as<Literal>();
     bool ok = true, recursive = false;
-    forEachCall(*agent.rules[c].body, [&](const Literal& call) {
+    forEachQueried(*agent.rules[c].body, [&](const Literal& call) {
       if (signatureOf(call) != rule) return;
       recursive = true;
       const auto* passed = call.args[k]->as<Variable>();
@@ -155,20 +141,18 @@ void conjuncts(const Term& t, std::vector<const Term*>& out) {
 // The depth argument `k` gives `rule` if it counts down: every recursive
 // call passes `N - c` (c >= 1) for the head's variable N after a part of
 // the body that needs N >= L, and every other call passes an integer.
-std::optional<unsigned> countingDepth(const Program& program, const TermFlows& flows, const Signature& rule,
-                                      std::size_t k) {
-  const Agent& agent = program.agent();
+std::optional<unsigned> countingDepth(const Agent& agent, const TermFlows& flows, const Signature& rule,
+                                      const std::vector<std::size_t>& clauses, std::size_t k) {
   std::optional<std::int64_t> largest, least;
   std::int64_t step = INT64_MAX;
   bool ok = true;
-  std::vector<std::size_t> clauses = rulesOf(agent).at(rule);
   for (std::size_t c : clauses) {
     const auto* counter = agent.rules[c].head->as<Literal>()->args[k]->as<Variable>();
     std::vector<const Term*> parts;
     conjuncts(*agent.rules[c].body, parts);
     std::optional<std::int64_t> guard;
     for (const Term* part : parts) {
-      forEachCall(*part, [&](const Literal& call) {
+      forEachQueried(*part, [&](const Literal& call) {
         if (signatureOf(call) != rule) return;
         const auto* minus = call.args[k]->as<Binary>();
         std::optional<std::int64_t> by;
@@ -198,8 +182,8 @@ std::optional<unsigned> countingDepth(const Program& program, const TermFlows& f
 
 }  // namespace
 
-RuleDepths computeRuleDepths(const Program& program, const TermWidths& widths, const Declarations& declarations,
-                             DiagnosticEngine& diags) {
+RuleDepths computeRuleDepths(const Program& program, const TermFlows& flows, const TermWidths& widths,
+                             const Declarations& declarations, DiagnosticEngine& diags) {
   const Agent& agent = program.agent();
   std::map<Signature, std::vector<std::size_t>> rules = rulesOf(agent);
   std::map<Signature, std::vector<Signature>> calls;
@@ -207,7 +191,7 @@ RuleDepths computeRuleDepths(const Program& program, const TermWidths& widths, c
   for (const auto& [sig, clauses] : rules) {
     std::vector<Signature>& out = calls[sig];
     for (std::size_t c : clauses) {
-      forEachCall(*agent.rules[c].body, [&](const Literal& call) {
+      forEachQueried(*agent.rules[c].body, [&](const Literal& call) {
         auto callee = signatureOf(call);
         if (!callee || !rules.contains(*callee)) return;
         out.push_back(*callee);
@@ -221,17 +205,18 @@ RuleDepths computeRuleDepths(const Program& program, const TermWidths& widths, c
     }
   }
   RuleDepths result = Cycles(calls).run();
-  TermFlows flows = collectTermFlows(agent);
   for (std::size_t i = 0; i < result.depths.size(); ++i) {
     const std::vector<Signature>& members = result.members[i];
     RuleDepth& d = result.depths[i];
     if (members.size() == 1 && !callsItself.contains(members[0])) continue;
     // What the arguments prove comes first; a declaration stands in for it.
     if (members.size() == 1) {
+      const std::vector<std::size_t>& clauses = rules.at(members[0]);
       for (std::size_t k = 0; k < members[0].arity; ++k) {
         using Source = RuleDepth::Source;
-        for (auto [depth, source] : {std::pair{shrinkingDepth(program, widths, flows, members[0], k), Source::ShrinkingArgument},
-                                     std::pair{countingDepth(program, flows, members[0], k), Source::CountingArgument}}) {
+        for (auto [depth, source] :
+             {std::pair{shrinkingDepth(agent, widths, flows, members[0], clauses, k), Source::ShrinkingArgument},
+              std::pair{countingDepth(agent, flows, members[0], clauses, k), Source::CountingArgument}}) {
           if (depth && (d.source == Source::NotRecursive || *depth < d.depth)) d = {*depth, source, k};
         }
       }

@@ -40,7 +40,8 @@ struct RuleDepths {
 // recursion), or one that every recursive call passes as `N - c` after a
 // part of the body that needs N >= L while the other calls pass integers;
 // else kAssumedRuleDepth (reported as assumed-rule-depth).
-RuleDepths computeRuleDepths(const Program& program, const TermWidths& widths, const Declarations& declarations,
-                             DiagnosticEngine& diags);
+// `flows` and `widths`: what the term-width analysis collected and solved.
+RuleDepths computeRuleDepths(const Program& program, const TermFlows& flows, const TermWidths& widths,
+                             const Declarations& declarations, DiagnosticEngine& diags);
 
 }  // namespace aslc::analysis

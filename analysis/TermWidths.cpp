@@ -55,10 +55,11 @@ unsigned TermWidths::argumentCells(const Term& literal, std::optional<std::size_
 
 namespace {
 
-// The first variable of a structure or list that may be unbound where it
-// is built (`_` always is); empty when it is ground. An expression on an
-// unbound variable fails the formula instead, so it does not count.
-std::string unboundInside(const Term& t, const Names& bound) {
+// The first variable of a structure or list (of a list from element
+// `first` on) that may be unbound where it is built (`_` always is); empty
+// when it is ground. An expression on an unbound variable fails the
+// formula instead, so it does not count.
+std::string unboundInside(const Term& t, const Names& bound, std::size_t first = 0) {
   if (const auto* v = t.as<Variable>()) return v->anonymous() ? "_" : bound.contains(v->name) ? "" : v->name;
   std::string found;
   auto visit = [&](const Term& part) {
@@ -67,7 +68,7 @@ std::string unboundInside(const Term& t, const Names& bound) {
   if (const auto* l = t.as<Literal>()) {
     for (const TermPtr& a : l->args) visit(*a);
   } else if (const auto* list = t.as<List>()) {
-    for (const TermPtr& e : list->elements) visit(*e);
+    for (std::size_t k = first; k < list->elements.size(); ++k) visit(*list->elements[k]);
     if (list->tail) visit(*list->tail);
   }
   return found;
@@ -281,13 +282,8 @@ class Solver {
   // `v`, unbound, takes `value` (from element `first` on, for a list's
   // rest), built where the variables `ground` are bound.
   void takesOpen(const Variable& v, const Term& value, const Names& ground, SourceRange written, std::size_t first = 0) {
-    std::string inside;
-    if (const auto* list = value.as<List>()) {
-      for (std::size_t k = first; k < list->elements.size() && inside.empty(); ++k) inside = unboundInside(*list->elements[k], ground);
-      if (inside.empty() && list->tail) inside = unboundInside(*list->tail, ground);
-    } else if (compound(value)) {
-      inside = unboundInside(value, ground);
-    }
+    if (!compound(value)) return;
+    std::string inside = unboundInside(value, ground, first);
     if (inside.empty()) return;
     shared.try_emplace(&v, Sharing{"'" + v.name + "' may be bound here to a structure with '" + inside + "' unbound inside",
                                    written});
@@ -410,14 +406,13 @@ void placeVariables(const Occurrences& in, FrameLayout& layout) {
 
 }  // namespace
 
-TermWidths computeTermWidths(const Program& program, const std::vector<Signature>& percepts, DiagnosticEngine& diags,
-                             bool& complete) {
+TermWidths computeTermWidths(const Program& program, const TermFlows& collected, const std::vector<Signature>& percepts,
+                             DiagnosticEngine& diags, bool& complete) {
   const Agent& agent = program.agent();
   TermWidths widths;
   for (const Plan& plan : agent.plans) widths.frames.push_back(initialLayout(plan));
   for (const Rule& rule : agent.rules) widths.clauses.push_back(initialLayout(*rule.head, rule.body.get()));
 
-  TermFlows collected = collectTermFlows(agent);
   const std::vector<Use>& uses = collected.uses;
 
   Solver solver(agent, widths, storedAnnotations(agent), collected.answers);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/Program.h"
+#include "analysis/TermFlows.h"
 #include "support/Diagnostics.h"
 
 namespace aslc::analysis {
@@ -50,10 +51,11 @@ struct TermWidths {
   unsigned argumentCells(const ast::Term& literal, std::optional<std::size_t> plan) const;
 };
 
-// Reports unbounded-term where a term can grow beyond kMaxTermCells (a list
-// that a recursion keeps extending); `complete` becomes false then.
-// `percepts` carry int and float arguments, one cell each.
-TermWidths computeTermWidths(const Program& program, const std::vector<Signature>& percepts, DiagnosticEngine& diags,
-                             bool& complete);
+// Solves the rooms from `flows` (collectTermFlows). Reports unbounded-term
+// where a term can grow beyond kMaxTermCells (a list that a recursion keeps
+// extending); `complete` becomes false then. `percepts` carry int and float
+// arguments, one cell each.
+TermWidths computeTermWidths(const Program& program, const TermFlows& flows, const std::vector<Signature>& percepts,
+                             DiagnosticEngine& diags, bool& complete);
 
 }  // namespace aslc::analysis
