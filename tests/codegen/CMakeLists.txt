@@ -27,11 +27,14 @@ set(codegen_tests
   two-agents            # two agents in one program, stepped in turns
   emit-kinds            # --emit asm/llvm, -O0..-Os
   run-exit-codes)       # aslc run: exit statuses, stdout and stderr
-# ram-matches-analysis compiles every conformance program twice; under the
-# sanitizers aslc runs several times slower.
+# Under the sanitizers aslc runs several times slower. ram-matches-analysis
+# (every conformance program compiled twice) checks sizes, not memory
+# safety, and its compiles are the conformance suite's, which runs
+# sanitized: released build only.
 set(codegen_timeout 180)
 if(ASLC_SANITIZE)
   set(codegen_timeout 900)
+  list(REMOVE_ITEM codegen_tests ram-matches-analysis)
 endif()
 foreach(name ${codegen_tests})
   add_test(NAME codegen.${name}

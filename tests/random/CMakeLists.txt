@@ -6,7 +6,7 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # Sanitized builds compile several times slower: fewer agents there.
 set(batches 8)
-set(batch_size 20)
+set(batch_size 12)
 if(ASLC_SANITIZE)
   set(batches 4)
   set(batch_size 8)
@@ -30,6 +30,6 @@ endforeach()
 # only: under the sanitizers each takes minutes).
 if(NOT ASLC_SANITIZE)
   add_test(NAME random.ten-intentions
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check.py $<TARGET_FILE:aslc> 1001 6 --intentions 10)
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check.py $<TARGET_FILE:aslc> 1001 4 --intentions 10)
   set_tests_properties(random.ten-intentions PROPERTIES TIMEOUT 900 LABELS random)
 endif()

@@ -11,7 +11,13 @@ target_compile_definitions(aslc_timing_tests PRIVATE ASLC_TEST_ROOT="${PROJECT_S
 aslc_warnings(aslc_timing_tests)
 gtest_discover_tests(aslc_timing_tests TEST_PREFIX timing. DISCOVERY_MODE PRE_TEST PROPERTIES LABELS timing TIMEOUT 300)
 
-foreach(suite maze conformance)
+# The conformance leg checks tightness and soundness on two dozen programs;
+# under the sanitizers the maze leg runs the same analysis code.
+set(timing_suites maze)
+if(NOT ASLC_SANITIZE)
+  list(APPEND timing_suites conformance)
+endif()
+foreach(suite ${timing_suites})
   add_test(NAME timing.soundness.${suite}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soundness.sh $<TARGET_FILE:aslc> ${PROJECT_SOURCE_DIR} ${suite})
   set_tests_properties(timing.soundness.${suite} PROPERTIES LABELS "timing;emulator" TIMEOUT 900)
