@@ -399,6 +399,7 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   b.target = target;
   b.complete = true;
   Declarations declarations = collectDeclarations(program, diags);
+  b.cycleBudgets = declarations.cycleBudgets;
   std::vector<Signature> percepts = perceptsOf(program);
   ValueDomains domains(program, percepts, sources);
 

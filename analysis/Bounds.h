@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/Declarations.h"
 #include "analysis/Program.h"
 #include "analysis/Rules.h"
 #include "analysis/TermWidths.h"
@@ -97,6 +98,9 @@ struct Bounds {
   // The exploration gave up and intentions and events are counted instead
   // (the coarse-bounds warning): sound, but maybe far above a real run.
   bool coarse = false;
+  // The cycle budgets the agent declares, per phase: checked against the
+  // latency of its rp2040 object where one is built (driver/Latency.h).
+  std::map<std::string, Declared> cycleBudgets;
   // What drives the worst cases, for people.
   std::vector<std::string> stackDrivers;       // the deepest stack's plans, bottom first
   std::vector<std::string> intentionDrivers;   // origins of the intentions alive at the worst point

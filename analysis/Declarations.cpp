@@ -19,9 +19,24 @@ bool knownBudget(std::string_view name) {
 }
 
 void unknownBudget(const std::string& name, SourceRange range, DiagnosticEngine& diags) {
+  if (name == "cycles") {
+    diags.report(DiagId::InvalidDeclaration, range,
+                 {"a cycle budget names its phase: '{ budget(cycles(plan_selection), N) }', or in an interface file "
+                  "'budget cycles(plan_selection, N).'"});
+    return;
+  }
   diags.report(DiagId::InvalidDeclaration, range,
                {"unknown budget '" + name + "'; expected ram_bytes, intentions, events, stack_depth or beliefs" +
                 didYouMean(name, kBudgetNames)});
+}
+
+// A cycle budget's phase, or an error.
+bool knownPhase(const std::string& phase, SourceRange range, DiagnosticEngine& diags) {
+  if (std::find(std::begin(kCyclePhases), std::end(kCyclePhases), phase) != std::end(kCyclePhases)) return true;
+  diags.report(DiagId::InvalidDeclaration, range,
+               {"unknown phase '" + phase + "'; expected belief_update, plan_selection, intention_step or reasoning_cycle" +
+                didYouMean(phase, kCyclePhases)});
+  return false;
 }
 
 // `{ capacity(name/arity, N) }`, `{ depth(name/arity, N) }`
@@ -42,12 +57,18 @@ void predicateDirective(const Literal& d, std::map<Signature, Declared>& out, Di
   out[signature] = {*value, d.range};
 }
 
-// `{ budget(name, N) }`
+// `{ budget(name, N) }`, `{ budget(cycles(PHASE), N) }`
 void budgetDirective(const Literal& d, Declarations& out, DiagnosticEngine& diags) {
   const Literal* name = d.args.size() == 2 ? d.args[0]->as<Literal>() : nullptr;
   auto value = d.args.size() == 2 ? positiveInteger(*d.args[1]) : std::nullopt;
+  const Literal* phase = name && name->functor == "cycles" && name->args.size() == 1 ? name->args[0]->as<Literal>() : nullptr;
+  if (phase && phase->args.empty() && value) {
+    if (knownPhase(phase->functor, phase->range, diags)) out.cycleBudgets[phase->functor] = {*value, d.range};
+    return;
+  }
   if (!name || !name->args.empty() || !value) {
-    diags.report(DiagId::InvalidDeclaration, d.range, {"expected '{ budget(name, N) }' with N a positive integer"});
+    diags.report(DiagId::InvalidDeclaration, d.range,
+                 {"expected '{ budget(name, N) }' or '{ budget(cycles(phase), N) }' with N a positive integer"});
     return;
   }
   if (!knownBudget(name->functor)) {
@@ -65,6 +86,8 @@ Declarations collectDeclarations(const Program& program, DiagnosticEngine& diags
     for (const InterfaceDecl& decl : interface->decls()) {
       if (decl.kind == InterfaceDecl::Kind::Belief && decl.capacity) {
         out.capacities[Signature{decl.name, decl.params.size()}] = {*decl.capacity, decl.range};
+      } else if (decl.kind == InterfaceDecl::Kind::Budget && decl.capacity && !decl.phase.empty()) {
+        if (knownPhase(decl.phase, decl.nameRange, diags)) out.cycleBudgets[decl.phase] = {*decl.capacity, decl.range};
       } else if (decl.kind == InterfaceDecl::Kind::Budget && decl.capacity) {
         if (knownBudget(decl.name)) {
           out.budgets[decl.name] = {*decl.capacity, decl.range};

@@ -8,6 +8,7 @@
 #include "codegen/AgentModel.h"
 #include "driver/Commands.h"
 #include "driver/Firmware.h"
+#include "driver/Latency.h"
 #include "driver/Pipeline.h"
 #include "driver/RunAgent.h"
 
@@ -325,6 +326,7 @@ int command(Arguments& args, bool run) {
   if (front.bounds && front.bounds->complete && !diags.hasErrors()) {
     model = codegen::lowerAgent(*front.program, *front.bounds, r.name, diags);
   }
+  if (model && r.agent.target == analysis::Target::Rp2040) checkCycleBudgets(*front.bounds, *model, r.agent.opt, diags);
   if (model && run && (r.agent.env == "maze" || r.agent.env == "robot")) checkMazeFile(r.agent.maze, sources, diags);
   if (model && output && !diags.hasErrors()) {
     std::string bytes, error;

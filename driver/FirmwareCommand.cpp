@@ -9,6 +9,7 @@
 #include "codegen/AgentModel.h"
 #include "driver/Commands.h"
 #include "driver/Firmware.h"
+#include "driver/Latency.h"
 #include "driver/FirmwareImage.h"
 #include "driver/Pipeline.h"
 #include "driver/Process.h"
@@ -317,6 +318,7 @@ int runFirmware(Arguments& args) {
   if (front.bounds && front.bounds->complete && !diags.hasErrors()) {
     model = codegen::lowerAgent(*front.program, *front.bounds, kAgentName, diags);
   }
+  if (model) checkCycleBudgets(*front.bounds, *model, codegen::OptLevel::Os, diags);
   if (model && !diags.hasErrors()) writeFirmwareAgent(*model, r.agentPath, codegen::OptLevel::Os, dir.path(), diags);
   diags.finish();
   if (!model || diags.hasErrors()) return kErrors;

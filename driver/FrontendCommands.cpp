@@ -59,7 +59,8 @@ const char* const kAnalyzeHelp =
     "Checks an agent as 'aslc check' does and prints its static bounds: the\n"
     "intention stack depth, the intentions, queued events and beliefs it can\n"
     "hold at once, and the bytes of RAM each structure takes on the target\n"
-    "(docs/bounds.md defines them).\n"
+    "(docs/bounds.md defines them). Declared budgets are checked, cycle budgets\n"
+    "('budget cycles(plan_selection, N).') on the rp2040 code.\n"
     "\n"
     "Options:\n"
     "  --interface FILE.asi  read the actions and percepts the agent may use\n"
@@ -196,14 +197,21 @@ void printTotals(const DiagnosticEngine& diags) {
   std::cerr << text << " generated\n";
 }
 
-// The latency of the agent's code; an error (reported) where some code has
-// no bound.
-std::optional<timing::LatencyResult> boundLatency(const Frontend& front, timing::TimingModel model, DiagnosticEngine& diags) {
+// The latency of the agent's code (with --timing) and its cycle budgets
+// checked; an error (reported) where some code has no bound or a budget is
+// exceeded.
+std::optional<timing::LatencyResult> boundLatency(const Frontend& front, std::optional<timing::TimingModel> model,
+                                                  DiagnosticEngine& diags) {
   auto agent = codegen::lowerAgent(*front.program, *front.bounds, "agent", diags);
   if (!agent) return std::nullopt;
-  std::string error;
-  auto latency = agentLatency(*agent, model, codegen::OptLevel::Os, error);
-  if (!latency) diags.report(DiagId::AnalysisLimit, {}, {"no latency bound: " + error});
+  std::optional<timing::LatencyResult> latency;
+  if (model) {
+    std::string error;
+    latency = agentLatency(*agent, *model, codegen::OptLevel::Os, error);
+    if (!latency) diags.report(DiagId::AnalysisLimit, {}, {"no latency bound: " + error});
+  }
+  // Budgets are silicon cycles, whichever model the table shows.
+  if (latency || !model) checkCycleBudgets(*front.bounds, *agent, codegen::OptLevel::Os, diags);
   return latency;
 }
 
@@ -221,8 +229,11 @@ int run(Arguments& args, Mode mode) {
   Frontend front;
   runFrontend(r.agentPath, r.interfacePaths, r.includes, mode == Mode::Parse, r.target, sources, diags, front);
   std::optional<timing::LatencyResult> latency;
-  if (front.bounds && mode == Mode::Analyze && r.timing && front.bounds->complete && !diags.hasErrors()) {
-    latency = boundLatency(front, *r.timing, diags);
+  bool budgets = r.target == analysis::Target::Rp2040 && front.bounds && !front.bounds->cycleBudgets.empty();
+  // check and analyze check the cycle budgets as they check the others.
+  if (front.bounds && ((mode == Mode::Analyze && r.timing) || (mode != Mode::Parse && budgets)) &&
+      front.bounds->complete && !diags.hasErrors()) {
+    latency = boundLatency(front, r.timing, diags);
   }
   diags.finish();
 

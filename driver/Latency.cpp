@@ -31,6 +31,43 @@ std::string joined(const std::vector<std::string>& names) {
   return text.empty() ? "-" : text;
 }
 
+const char* kindName(timing::PathCall::Kind kind) {
+  switch (kind) {
+    case timing::PathCall::Kind::Object: return "object";
+    case timing::PathCall::Kind::Declared: return "declared";
+    case timing::PathCall::Kind::Excluded: return "excluded";
+  }
+  return "object";
+}
+
+// "select 280, aslc_action_stop 40 (declared), aslc_hook_fault (excluded)"
+std::string pathText(const std::vector<timing::PathCall>& path) {
+  std::vector<std::string> calls;
+  for (const timing::PathCall& c : path) {
+    std::string text = c.function;
+    if (c.kind != timing::PathCall::Kind::Excluded) text += " " + std::to_string(c.cycles);
+    if (c.kind != timing::PathCall::Kind::Object) text += std::string(" (") + kindName(c.kind) + ")";
+    if (!c.path.empty()) text += " [" + pathText(c.path) + "]";
+    calls.push_back(text);
+  }
+  return joined(calls);
+}
+
+// [{"function", "cycles", "kind": object|declared|excluded, "path": [...]}]
+Json pathJson(const std::vector<timing::PathCall>& path) {
+  Json::Array calls;
+  for (const timing::PathCall& c : path) {
+    Json call{Json::Object{}};
+    call.set("function", Json{c.function});
+    call.set("cycles", Json{static_cast<double>(c.cycles)});
+    call.set("kind", Json{std::string(kindName(c.kind))});
+    call.set("path", pathJson(c.path));
+    calls.push_back(call);
+  }
+  return Json{calls};
+}
+
+
 }  // namespace
 
 timing::Capacities agentCapacities(const codegen::AgentModel& model) {
@@ -57,10 +94,26 @@ timing::Capacities agentCapacities(const codegen::AgentModel& model) {
           {timing::BoundKind::Text, text}};
 }
 
+std::map<std::string, std::uint64_t> declaredCosts(const codegen::AgentModel& model) {
+  std::map<std::string, std::uint64_t> costs;
+  for (const InterfaceDecl* a : codegen::actionsCalled(model)) {
+    if (a->cycles) costs[codegen::actionSymbol(a->name)] = *a->cycles;
+  }
+  for (const InterfaceDecl* p : codegen::perceptsPolled(model)) {
+    if (p->cycles) costs[codegen::perceptSymbol(p->name)] = *p->cycles;
+  }
+  return costs;
+}
+
 std::optional<timing::LatencyResult> agentLatency(const codegen::AgentModel& model, timing::TimingModel timingModel,
                                                   codegen::OptLevel opt, std::string& error) {
   std::string bytes;
   if (!generateCode(model, analysis::Target::Rp2040, opt, codegen::OutputKind::Object, bytes, error)) return std::nullopt;
+  return objectLatency(model, bytes, timingModel, error);
+}
+
+std::optional<timing::LatencyResult> objectLatency(const codegen::AgentModel& model, const std::string& bytes,
+                                                   timing::TimingModel timingModel, std::string& error) {
   timing::ThumbCode code;
   if (!timing::decodeThumbObject(bytes, code, error)) return std::nullopt;
   timing::LatencyRequest request;
@@ -69,20 +122,46 @@ std::optional<timing::LatencyResult> agentLatency(const codegen::AgentModel& mod
   timing::Capacities capacities = agentCapacities(model);
   request.loopBound = timing::markedLoopBound(code, capacities);
   request.recursionBound = timing::markedRecursionBound(code, capacities);
+  request.declaredCosts = declaredCosts(model);
   timing::LatencyResult result;
   if (!timing::computeLatency(code, request, result, error)) return std::nullopt;
   return result;
 }
 
+bool checkCycleBudgets(const analysis::Bounds& bounds, const codegen::AgentModel& model, codegen::OptLevel opt,
+                       DiagnosticEngine& diags) {
+  if (bounds.cycleBudgets.empty()) return true;
+  std::string error;
+  auto latency = agentLatency(model, timing::TimingModel::Silicon, opt, error);
+  if (!latency) {
+    const analysis::Declared& first = bounds.cycleBudgets.begin()->second;
+    diags.report(DiagId::AnalysisLimit, first.range, {"no latency bound to check the cycle budgets against: " + error});
+    return false;
+  }
+  bool met = true;
+  for (const timing::PhaseCycles& p : latency->phases) {
+    auto budget = bounds.cycleBudgets.find(p.key);
+    if (budget == bounds.cycleBudgets.end() || p.cycles <= budget->second.value) continue;
+    met = false;
+    diags.report(DiagId::BudgetExceeded, budget->second.range,
+                 {"the " + p.key + " phase",
+                  "up to " + std::to_string(p.cycles) + " cycles (" + microseconds(p.cycles) + " us at 125 MHz, silicon timing)",
+                  std::to_string(budget->second.value) + " cycles"})
+        .note({}, "the worst path calls " + pathText(p.path));
+  }
+  return met;
+}
+
 void printLatencyText(const timing::LatencyResult& latency, std::ostream& out) {
   out << "\n  latency (" << timing::modelName(latency.model) << " timing, 125 MHz)\n";
-  out << "  phase                    cycles        us  calls (functions of the object)\n";
+  out << "  phase                    cycles        us  calls on the worst path (their cycles)\n";
   for (const timing::PhaseCycles& p : latency.phases) {
     char line[96];
     std::snprintf(line, sizeof line, "  %-19s %11llu %9s  ", p.key.c_str(), static_cast<unsigned long long>(p.cycles),
                   microseconds(p.cycles).c_str());
-    out << line << joined(p.drivers) << '\n';
+    out << line << pathText(p.path) << '\n';
   }
+  if (!latency.declared.empty()) out << "  declared (the interface's cycles): " << joined(latency.declared) << '\n';
   out << "  excluded (bodies outside the object): " << joined(latency.excluded) << '\n';
 }
 
@@ -95,13 +174,16 @@ Json latencyJson(const timing::LatencyResult& latency) {
     phase.set("cycles", Json{static_cast<double>(p.cycles)});
     phase.set("us", Json{static_cast<double>(p.cycles) * 1e6 / kClockHz});
     Json::Array drivers;
-    for (const std::string& d : p.drivers) drivers.push_back(Json{d});
+    for (const timing::PathCall& c : p.path) drivers.push_back(Json{c.function});
     phase.set("drivers", Json{drivers});
+    phase.set("path", pathJson(p.path));
     cycles.set(p.key, phase);
   }
-  Json::Array excluded;
-  for (const std::string& e : latency.excluded) excluded.push_back(Json{e});
-  cycles.set("excluded", Json{excluded});
+  for (const auto* list : {&latency.declared, &latency.excluded}) {
+    Json::Array names;
+    for (const std::string& e : *list) names.push_back(Json{e});
+    cycles.set(list == &latency.declared ? "declared" : "excluded", Json{names});
+  }
   return cycles;
 }
 

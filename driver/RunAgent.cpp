@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "codegen/Header.h"
 #include "driver/CommandLine.h"
 #include "driver/Json.h"
+#include "driver/Latency.h"
 #include "driver/Process.h"
 #include "driver/RemoteEnvironment.h"
 #include "driver/Targets.h"
@@ -158,12 +160,16 @@ std::optional<std::vector<std::string>> buildProgram(const RunOptions& r, const 
   std::vector<std::string> run = {"node", (rp / "run.mjs").string(), program, "--max-cycles",
                                   std::to_string(emulatorCycles), "--phases", (dir / "phases.json").string()};
   // The phases' own cycles leave out the functions outside the agent
-  // object (actions, percepts, hooks, helpers), as the latency bound does.
+  // object (actions, percepts, hooks, helpers), as the latency bound does,
+  // but for those whose cost the interface declares.
   timing::ThumbCode code;
   std::string undecoded;  // without the names, the run reports no own cycles
   if (timing::decodeThumbObject(bytes, code, undecoded)) {
     std::string names;
-    for (const std::string& name : code.externalCallees()) names += (names.empty() ? "" : ",") + name;
+    std::map<std::string, std::uint64_t> declared = declaredCosts(model);
+    for (const std::string& name : code.externalCallees()) {
+      if (!declared.count(name)) names += (names.empty() ? "" : ",") + name;
+    }
     if (!names.empty()) run.insert(run.end(), {"--own-cycles", names});
   }
   if (remote) {

@@ -627,7 +627,7 @@ std::optional<InterfaceDecl> AstBuilder::interfaceDecl(P::InterfaceDeclContext* 
     return std::nullopt;
   }
   auto* s = dynamic_cast<P::StructLiteralContext*>(ctx->literal());
-  bool annotationsAllowed = decl.kind == InterfaceDecl::Kind::Belief;
+  bool annotationsAllowed = decl.kind != InterfaceDecl::Kind::Budget;
   if (!s || s->neg || s->namespacePrefix() || (s->annotations() && !annotationsAllowed) ||
       s->functor()->getStart()->getType() != L::ATOM) {
     diags_.report(DiagId::InvalidInterfaceDecl, range(ctx->literal()),
@@ -648,11 +648,20 @@ std::optional<InterfaceDecl> AstBuilder::interfaceDecl(P::InterfaceDeclContext* 
     return static_cast<std::uint32_t>(n->value);
   };
   if (decl.kind == InterfaceDecl::Kind::Budget) {
-    if (args.size() != 1) {
-      diags_.report(DiagId::InvalidInterfaceDecl, range(ctx->literal()), {"expected a budget such as 'ram_bytes(512)'"});
+    // `budget NAME(N).`, or `budget cycles(PHASE, N).` (the phase is
+    // checked with the agent's own budgets, analysis/Declarations.cpp).
+    bool cycles = decl.name == "cycles";
+    const Literal* phase = nullptr;
+    TermPtr phaseTerm = cycles && args.size() == 2 ? logExpr(args[0]->logExpr()) : nullptr;
+    if (phaseTerm) phase = phaseTerm->as<Literal>();
+    if (args.size() != (cycles ? 2u : 1u) || (cycles && (!phase || !phase->args.empty()))) {
+      diags_.report(DiagId::InvalidInterfaceDecl, range(ctx->literal()),
+                    {cycles ? "expected a budget such as 'cycles(plan_selection, 2000)'"
+                            : "expected a budget such as 'ram_bytes(512)'"});
       return std::nullopt;
     }
-    decl.capacity = positive(*logExpr(args[0]->logExpr()));
+    if (phase) decl.phase = phase->functor;
+    decl.capacity = positive(*logExpr(args.back()->logExpr()));
     if (!decl.capacity) return std::nullopt;
     return decl;
   }
@@ -677,20 +686,24 @@ std::optional<InterfaceDecl> AstBuilder::interfaceDecl(P::InterfaceDeclContext* 
     decl.params.push_back(type);
     decl.paramRanges.push_back(r);
   }
+  // A belief's `[capacity(N)]`; an action's or percept's `[cycles(N)]`.
+  bool belief = decl.kind == InterfaceDecl::Kind::Belief;
+  std::string expected = belief ? "expected 'capacity(N)'" : "expected 'cycles(N)'";
   if (auto* annotations = s->annotations()) {
     if (annotations->list()->tail) {
-      diags_.report(DiagId::InvalidInterfaceDecl, range(annotations), {"expected 'capacity(N)'"});
+      diags_.report(DiagId::InvalidInterfaceDecl, range(annotations), {expected});
       return std::nullopt;
     }
     for (auto* element : annotations->list()->listElement()) {
       TermPtr annotation = arithExpr(element->arithExpr());
-      const auto* capacity = annotation->as<Literal>();
-      if (!capacity || capacity->functor != "capacity" || capacity->args.size() != 1) {
-        diags_.report(DiagId::InvalidInterfaceDecl, annotation->range, {"expected 'capacity(N)'"});
+      const auto* a = annotation->as<Literal>();
+      if (!a || a->functor != (belief ? "capacity" : "cycles") || a->args.size() != 1) {
+        diags_.report(DiagId::InvalidInterfaceDecl, annotation->range, {expected});
         return std::nullopt;
       }
-      decl.capacity = positive(*capacity->args[0]);
-      if (!decl.capacity) return std::nullopt;
+      auto value = positive(*a->args[0]);
+      if (!value) return std::nullopt;
+      (belief ? decl.capacity : decl.cycles) = value;
     }
   }
   return decl;

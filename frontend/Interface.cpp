@@ -24,7 +24,7 @@ std::string_view spelling(InterfaceDecl::Kind kind) {
 }
 
 const InterfaceDecl* Interface::add(InterfaceDecl decl) {
-  Key key{decl.kind, decl.name, decl.params.size()};
+  Key key{decl.kind, decl.name, decl.params.size(), decl.phase};
   if (auto it = index_.find(key); it != index_.end()) return &decls_[it->second];
   index_.emplace(std::move(key), decls_.size());
   decls_.push_back(std::move(decl));
@@ -32,7 +32,7 @@ const InterfaceDecl* Interface::add(InterfaceDecl decl) {
 }
 
 const InterfaceDecl* Interface::find(InterfaceDecl::Kind kind, std::string_view name, std::size_t arity) const {
-  auto it = index_.find(Key{kind, std::string(name), arity});
+  auto it = index_.find(Key{kind, std::string(name), arity, std::string()});
   return it == index_.end() ? nullptr : &decls_[it->second];
 }
 

@@ -4,7 +4,9 @@
 //   action set_motors(int, int).
 //   percept line_position(int).
 //   belief visited(int, int)[capacity(64)].   a belief predicate's capacity
+//   action follow_segment[cycles(4000)].       the most cycles its body takes
 //   budget ram_bytes(512).                     a limit the bounds must meet
+//   budget cycles(plan_selection, 2000).       a limit on a phase's cycles
 #pragma once
 
 #include <cstdint>
@@ -28,6 +30,8 @@ struct InterfaceDecl {
   std::string name;
   std::vector<ValueType> params;  // a budget has none
   std::optional<std::uint32_t> capacity;  // Belief: `[capacity(N)]`; Budget: its value
+  std::optional<std::uint32_t> cycles;    // Action, Percept: `[cycles(N)]`, its body's worst case
+  std::string phase;                      // Budget: `cycles(PHASE, N)`'s phase
   SourceRange range;      // the whole declaration
   SourceRange nameRange;  // the declared name
   std::vector<SourceRange> paramRanges;
@@ -39,14 +43,14 @@ class Interface {
  public:
   const std::vector<InterfaceDecl>& decls() const { return decls_; }
 
-  // Adds a declaration, unless one of the same kind, name and arity exists:
-  // then returns that one and adds nothing.
+  // Adds a declaration, unless one of the same kind, name and arity (and
+  // budget phase) exists: then returns that one and adds nothing.
   const InterfaceDecl* add(InterfaceDecl decl);
   // The declaration of `name` with `arity` parameters, or null.
   const InterfaceDecl* find(InterfaceDecl::Kind kind, std::string_view name, std::size_t arity) const;
 
  private:
-  using Key = std::tuple<InterfaceDecl::Kind, std::string, std::size_t>;
+  using Key = std::tuple<InterfaceDecl::Kind, std::string, std::size_t, std::string>;
   std::vector<InterfaceDecl> decls_;
   std::map<Key, std::size_t, std::less<>> index_;
 };

@@ -254,7 +254,9 @@ void parseInterface(FileId file, const SourceManager& sources, DiagnosticEngine&
   items.run([&](AgentSpeakParser& parser) {
     if (auto decl = builder.interfaceDecl(parser.interfaceDecl())) {
       SourceRange at = decl->nameRange;
-      std::vector<std::string> args{std::string(spelling(decl->kind)), decl->name + "/" + std::to_string(decl->params.size())};
+      std::string what = decl->phase.empty() ? decl->name + "/" + std::to_string(decl->params.size())
+                                             : decl->name + "(" + decl->phase + ")";
+      std::vector<std::string> args{std::string(spelling(decl->kind)), what};
       if (const InterfaceDecl* previous = into.add(std::move(*decl))) {
         diags.report(DiagId::DuplicateInterfaceDecl, at, std::move(args)).note(previous->nameRange, "previously declared here");
       }

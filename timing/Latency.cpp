@@ -24,16 +24,50 @@ struct CostGraph {
     bool exits = false;
     std::uint64_t cost = 0;
     std::vector<std::pair<std::size_t, std::uint64_t>> successors;  // to, extra cycles on the edge
-    std::set<std::string> callees;                                  // the object's functions it calls
+    std::vector<PathCall> calls;  // in order (a collapsed loop's: those on its worst ways)
   };
   std::vector<Node> nodes;
 };
 
+// Longest paths from a start node: each node's distance (its own cost
+// included; -1: not reached) and the node before it on its longest path.
+struct Longest {
+  std::vector<std::int64_t> dist;
+  std::vector<std::size_t> before;
+};
+
+// Appends `calls` to `path`, each function once (its costliest call).
+void addCalls(const std::vector<PathCall>& calls, std::vector<PathCall>& path) {
+  for (const PathCall& c : calls) {
+    auto same = std::find_if(path.begin(), path.end(), [&](const PathCall& p) { return p.function == c.function; });
+    if (same == path.end()) {
+      path.push_back(c);
+    } else {
+      same->cycles = std::max(same->cycles, c.cycles);
+    }
+  }
+}
+
+// `path` with the calls below `depth` levels left out: a report, not a
+// copy of the call graph.
+std::vector<PathCall> nested(const std::vector<PathCall>& path, int depth) {
+  if (depth == 0) return {};
+  std::vector<PathCall> out = path;
+  for (PathCall& c : out) c.path = nested(c.path, depth - 1);
+  return out;
+}
+
+// The calls along the longest path from the start to `end`, in order.
+void callsTo(const CostGraph& g, const Longest& l, std::size_t end, std::vector<PathCall>& path) {
+  std::vector<std::size_t> nodes{end};
+  while (l.before[nodes.back()] != nodes.back()) nodes.push_back(l.before[nodes.back()]);
+  for (auto n = nodes.rbegin(); n != nodes.rend(); ++n) addCalls(g.nodes[*n].calls, path);
+}
+
 // Longest paths from `start` over the alive nodes for which `inside`
 // holds, not following edges into `start` (a loop's back edges), nor
-// leaving a node for which `stop` holds. The distance of a node includes
-// its own cost. -1: not reached.
-std::vector<std::int64_t> longestFrom(const CostGraph& g, std::size_t start, const std::function<bool(std::size_t)>& inside,
+// leaving a node for which `stop` holds.
+Longest longestFrom(const CostGraph& g, std::size_t start, const std::function<bool(std::size_t)>& inside,
                                       const std::function<bool(std::size_t)>& stop = nullptr) {
   std::vector<std::size_t> order;  // postorder, then reversed: a topological order
   std::vector<int> state(g.nodes.size(), 0);
@@ -54,28 +88,33 @@ std::vector<std::int64_t> longestFrom(const CostGraph& g, std::size_t start, con
     stack.pop_back();
   }
   std::reverse(order.begin(), order.end());
-  std::vector<std::int64_t> dist(g.nodes.size(), -1);
-  dist[start] = static_cast<std::int64_t>(g.nodes[start].cost);
+  Longest l{std::vector<std::int64_t>(g.nodes.size(), -1), std::vector<std::size_t>(g.nodes.size())};
+  for (std::size_t n = 0; n < g.nodes.size(); ++n) l.before[n] = n;
+  l.dist[start] = static_cast<std::int64_t>(g.nodes[start].cost);
   for (std::size_t n : order) {
-    if (dist[n] < 0 || (stop && stop(n))) continue;
+    if (l.dist[n] < 0 || (stop && stop(n))) continue;
     for (auto [to, extra] : g.nodes[n].successors) {
       if (to == start || !inside(to) || !g.nodes[to].alive) continue;
-      std::int64_t d = dist[n] + static_cast<std::int64_t>(extra + g.nodes[to].cost);
-      dist[to] = std::max(dist[to], d);
+      std::int64_t d = l.dist[n] + static_cast<std::int64_t>(extra + g.nodes[to].cost);
+      if (d > l.dist[to]) {
+        l.dist[to] = d;
+        l.before[to] = n;
+      }
     }
   }
-  return dist;
+  return l;
 }
 
 class Analyzer {
  public:
   Analyzer(const ThumbCode& code, const LatencyRequest& request) : code_(code), request_(request) {}
 
-  // The worst case of a whole function, callees included.
-  bool functionCycles(const std::string& name, std::uint64_t& cycles, std::set<std::string>& drivers, std::string& error) {
+  // The worst case of a whole function, callees included, and the calls
+  // on its worst path.
+  bool functionCycles(const std::string& name, std::uint64_t& cycles, std::vector<PathCall>& path, std::string& error) {
     if (auto done = done_.find(name); done != done_.end()) {
       cycles = done->second.first;
-      drivers = done->second.second;
+      path = done->second.second;
       return true;
     }
     const Function* f = code_.find(name);
@@ -97,16 +136,21 @@ class Analyzer {
     if (!f) error = "no function '" + name + "' in the object";
     bool ok = f && prepare(*f, flow, graph, error);
     std::int64_t worst = -1;
-    std::set<std::string> callees;
+    std::vector<PathCall> calls;
     if (ok) {
-      auto dist = longestFrom(graph, 0, [](std::size_t) { return true; });
+      Longest l = longestFrom(graph, 0, [](std::size_t) { return true; });
+      std::size_t end = 0;
       for (std::size_t n = 0; n < graph.nodes.size(); ++n) {
-        if (graph.nodes[n].alive && graph.nodes[n].exits && dist[n] > worst) worst = dist[n];
-        if (graph.nodes[n].alive && dist[n] >= 0) callees.insert(graph.nodes[n].callees.begin(), graph.nodes[n].callees.end());
+        if (graph.nodes[n].alive && graph.nodes[n].exits && l.dist[n] > worst) {
+          worst = l.dist[n];
+          end = n;
+        }
       }
       if (worst < 0) {
         error = "function '" + name + "' never returns";
         ok = false;
+      } else {
+        callsTo(graph, l, end, calls);
       }
     }
     active_.pop_back();
@@ -115,14 +159,14 @@ class Analyzer {
     // A function that calls itself: every call of the recursion costs at
     // most one path through it.
     if (selfCalling_.count(name)) cycles *= *request_.recursionBound(*f);
-    drivers = callees;
-    done_[name] = {cycles, callees};
+    path = calls;
+    done_[name] = {cycles, calls};
     return true;
   }
 
   // The worst case between the phase hook's call with `phase` in r0 and
   // the next call of the hook, over every such call in the code.
-  bool phaseCycles(int phase, std::uint64_t& cycles, std::set<std::string>& drivers, std::string& error) {
+  bool phaseCycles(int phase, std::uint64_t& cycles, std::vector<PathCall>& path, std::string& error) {
     bool found = false;
     cycles = 0;
     for (const Function& f : code_.functions) {
@@ -136,8 +180,12 @@ class Analyzer {
       if (!prepare(f, flow, graph, error)) return false;
       for (std::size_t site : sites) {
         std::uint64_t worst = 0;
-        if (!regionCycles(f, flow, graph, site, phase, worst, drivers, error)) return false;
-        cycles = std::max(cycles, worst);
+        std::vector<PathCall> calls;
+        if (!regionCycles(f, flow, graph, site, phase, worst, calls, error)) return false;
+        if (!found || worst > cycles) {
+          cycles = worst;
+          path = std::move(calls);
+        }
         found = true;
       }
     }
@@ -145,6 +193,7 @@ class Analyzer {
     return found;
   }
 
+  std::set<std::string> declared;
   std::set<std::string> excluded;
 
  private:
@@ -152,7 +201,7 @@ class Analyzer {
   // call, its bl included: the emulator's own cycles of a phase run from
   // the return of one hook to the entry of the next.
   bool regionCycles(const Function& f, const ControlFlow& flow, const CostGraph& graph, std::size_t site, int phase,
-                    std::uint64_t& cycles, std::set<std::string>& drivers, std::string& error) {
+                    std::uint64_t& cycles, std::vector<PathCall>& path, std::string& error) {
     std::optional<std::size_t> start;
     for (std::size_t b = 0; b < flow.blocks.size(); ++b) {
       if (flow.blocks[b].first == site + 1) start = b;
@@ -162,18 +211,24 @@ class Analyzer {
       return false;
     }
     auto endsPhase = [&](std::size_t b) { return isHookCall(f.code[flow.blocks[b].last]); };
-    auto dist = longestFrom(graph, *start, [](std::size_t) { return true; }, endsPhase);
+    Longest l = longestFrom(graph, *start, [](std::size_t) { return true; }, endsPhase);
     std::int64_t worst = -1;
+    std::size_t last = *start;
     for (std::size_t b = 0; b < flow.blocks.size(); ++b) {
       bool end = endsPhase(b) || graph.nodes[b].exits;
-      if (graph.nodes[b].alive && end) worst = std::max(worst, dist[b]);
-      if (graph.nodes[b].alive && dist[b] >= 0) drivers.insert(graph.nodes[b].callees.begin(), graph.nodes[b].callees.end());
+      if (graph.nodes[b].alive && end && l.dist[b] > worst) {
+        worst = l.dist[b];
+        last = b;
+      }
     }
     if (worst < 0) {
       error = "the phase " + std::to_string(phase) + " in '" + f.name + "' never ends";
       return false;
     }
     cycles = static_cast<std::uint64_t>(worst);
+    callsTo(graph, l, last, path);
+    // The hook call that ends the phase is the next phase's.
+    if (!path.empty() && path.back().function == request_.phaseHook) path.pop_back();
     return true;
   }
 
@@ -219,14 +274,23 @@ class Analyzer {
         node.cost += cyclesOf(*row, i).fallThrough;
         if (i.flow == Flow::Call || i.flow == Flow::TailCall) {
           if (!code_.find(i.callee)) {
-            excluded.insert(i.callee.empty() ? "an unnamed function" : i.callee);
+            std::string name = i.callee.empty() ? "an unnamed function" : i.callee;
+            auto declaredCost = request_.declaredCosts.find(name);
+            if (declaredCost == request_.declaredCosts.end()) {
+              excluded.insert(name);
+              node.calls.push_back({name, 0, PathCall::Kind::Excluded, {}});
+            } else {
+              declared.insert(name);
+              node.cost += declaredCost->second;
+              node.calls.push_back({name, declaredCost->second, PathCall::Kind::Declared, {}});
+            }
             continue;
           }
           std::uint64_t callee = 0;
-          std::set<std::string> inner;
+          std::vector<PathCall> inner;
           if (!functionCycles(i.callee, callee, inner, error)) return false;
           node.cost += callee;
-          node.callees.insert(i.callee);
+          if (i.callee != f.name) node.calls.push_back({i.callee, callee, PathCall::Kind::Object, nested(inner, 2)});
         }
       }
       const Instruction& last = f.code[block.last];
@@ -252,28 +316,30 @@ class Analyzer {
       return false;
     }
     auto inside = [&](std::size_t n) { return loop.body[n]; };
-    auto dist = longestFrom(graph, loop.header, inside);
+    Longest l = longestFrom(graph, loop.header, inside);
     std::int64_t iteration = -1, out = -1;
+    std::size_t roundEnd = loop.header, outEnd = loop.header;  // where the worst round and way out leave
     std::vector<std::pair<std::size_t, std::uint64_t>> exits;
     bool returns = false;
-    std::set<std::string> callees;
     for (std::size_t n = 0; n < graph.nodes.size(); ++n) {
-      if (!loop.body[n] || !graph.nodes[n].alive || dist[n] < 0) continue;
-      callees.insert(graph.nodes[n].callees.begin(), graph.nodes[n].callees.end());
+      if (!loop.body[n] || !graph.nodes[n].alive || l.dist[n] < 0) continue;
       if (graph.nodes[n].exits) {
         returns = true;
-        out = std::max(out, dist[n]);
+        if (l.dist[n] > out) out = l.dist[n], outEnd = n;
       }
       for (auto [to, extra] : graph.nodes[n].successors) {
-        std::int64_t d = dist[n] + static_cast<std::int64_t>(extra);
+        std::int64_t d = l.dist[n] + static_cast<std::int64_t>(extra);
         if (to == loop.header) {
-          iteration = std::max(iteration, d);
+          if (d > iteration) iteration = d, roundEnd = n;
         } else if (!loop.body[to]) {
-          out = std::max(out, d);
+          if (d > out) out = d, outEnd = n;
           exits.push_back({to, 0});
         }
       }
     }
+    std::vector<PathCall> calls;
+    if (iteration >= 0) callsTo(graph, l, roundEnd, calls);
+    callsTo(graph, l, outEnd, calls);
     if (out < 0) {
       error = "the loop at " + at + " never ends";
       return false;
@@ -282,7 +348,7 @@ class Analyzer {
     header.cost = *bound * static_cast<std::uint64_t>(std::max<std::int64_t>(iteration, 0)) + static_cast<std::uint64_t>(out);
     header.successors = exits;
     header.exits = returns;
-    header.callees = callees;
+    header.calls = std::move(calls);
     for (std::size_t n = 0; n < graph.nodes.size(); ++n) {
       if (loop.body[n] && n != loop.header) graph.nodes[n].alive = false;
     }
@@ -291,7 +357,7 @@ class Analyzer {
 
   const ThumbCode& code_;
   const LatencyRequest& request_;
-  std::map<std::string, std::pair<std::uint64_t, std::set<std::string>>> done_;
+  std::map<std::string, std::pair<std::uint64_t, std::vector<PathCall>>> done_;
   std::vector<std::string> active_;
   std::set<std::string> selfCalling_;
 };
@@ -310,8 +376,8 @@ const char* phaseKey(int phase) {
 bool computeFunctionCycles(const ThumbCode& code, const std::string& function, const LatencyRequest& request,
                            std::uint64_t& cycles, std::string& error) {
   Analyzer analyzer(code, request);
-  std::set<std::string> drivers;
-  return analyzer.functionCycles(function, cycles, drivers, error);
+  std::vector<PathCall> path;
+  return analyzer.functionCycles(function, cycles, path, error);
 }
 
 bool computeLatency(const ThumbCode& code, const LatencyRequest& request, LatencyResult& out, std::string& error) {
@@ -321,13 +387,12 @@ bool computeLatency(const ThumbCode& code, const LatencyRequest& request, Latenc
   for (int phase = 1; phase <= 4; ++phase) {
     PhaseCycles p;
     p.key = phaseKey(phase);
-    std::set<std::string> drivers;
-    bool ok = phase <= 3 ? analyzer.phaseCycles(phase, p.cycles, drivers, error)
-                         : analyzer.functionCycles(request.stepFunction, p.cycles, drivers, error);
+    bool ok = phase <= 3 ? analyzer.phaseCycles(phase, p.cycles, p.path, error)
+                         : analyzer.functionCycles(request.stepFunction, p.cycles, p.path, error);
     if (!ok) return false;
-    p.drivers.assign(drivers.begin(), drivers.end());
     out.phases.push_back(std::move(p));
   }
+  out.declared.assign(analyzer.declared.begin(), analyzer.declared.end());
   out.excluded.assign(analyzer.excluded.begin(), analyzer.excluded.end());
   return true;
 }

@@ -3,11 +3,13 @@
 // through its control-flow graph (loops collapsed innermost first, each
 // taken as often as its bound allows), callees added along the call graph.
 // The bodies of functions outside the object (actions, percepts, hooks,
-// memory and arithmetic helpers) are left out and listed as such.
+// memory and arithmetic helpers) are left out and listed as such, unless
+// their cost is declared.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,16 +26,30 @@ using LoopBound = std::function<std::optional<std::uint64_t>(const Function&, co
 // elsewhere makes in all, if known.
 using RecursionBound = std::function<std::optional<std::uint64_t>(const Function&)>;
 
+// A call on a worst path.
+struct PathCall {
+  enum class Kind : std::uint8_t {
+    Object,    // defined in the object: its worst case
+    Declared,  // outside it, with a declared worst case (an action's `[cycles(N)]`)
+    Excluded,  // outside it, its body left out
+  };
+  std::string function;
+  std::uint64_t cycles = 0;  // the worst case of one call, its bl aside (0 when excluded)
+  Kind kind = Kind::Object;
+  std::vector<PathCall> path;  // an object function's own worst path (three calls deep at most)
+};
+
 struct PhaseCycles {
-  std::string key;                   // belief_update, plan_selection, intention_step, reasoning_cycle
-  std::uint64_t cycles = 0;          // worst case
-  std::vector<std::string> drivers;  // the object's functions the phase can call
+  std::string key;             // belief_update, plan_selection, intention_step, reasoning_cycle
+  std::uint64_t cycles = 0;    // worst case
+  std::vector<PathCall> path;  // the calls on the worst path, in order; a loop's once each
 };
 
 struct LatencyResult {
   TimingModel model = TimingModel::Silicon;
   std::vector<PhaseCycles> phases;    // in the order of the keys above
-  std::vector<std::string> excluded;  // functions outside the object the code calls
+  std::vector<std::string> declared;  // functions outside the object costed as declared
+  std::vector<std::string> excluded;  // the other functions outside the object the code calls
 };
 
 struct LatencyRequest {
@@ -42,6 +58,9 @@ struct LatencyRequest {
   TimingModel model = TimingModel::Silicon;
   LoopBound loopBound;
   RecursionBound recursionBound;
+  // Functions outside the object whose worst case is declared (the
+  // interface's `[cycles(N)]`): a call of one costs that much more.
+  std::map<std::string, std::uint64_t> declaredCosts;
 };
 
 // False with `error` set when some code has no bound: an instruction with

@@ -42,5 +42,43 @@ out=$("$aslc" analyze tests/conformance/08-constraint-bind.asl --timing emulator
 status=$?
 [[ $status == 1 && $out == *"error: no latency bound: recursion has no bound"*"solve -> solve"* ]] ||
   fail "an unbounded agent is not an error naming its recursion (status $status): $out"
+# Declared costs: an action's `[cycles(N)]` raises every phase that can call
+# it once (the agent below acts once per step) to more than N and at most N
+# over its bound without (its worst path may go elsewhere then), and the
+# function moves from `excluded` to `declared`. Budgets are errors where the
+# object is built for rp2040 (compile writes nothing), not for the host.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+printf '!start.\n+!start <- go; !start.\n' >"$tmp/a.asl"
+echo 'action go.' >"$tmp/plain.asi"
+echo 'action go[cycles(7000)].' >"$tmp/costly.asi"
+for asi in plain costly; do
+  "$aslc" analyze "$tmp/a.asl" --interface "$tmp/$asi.asi" --timing silicon --format json >"$tmp/$asi.json" 2>/dev/null ||
+    fail "analyze with $asi.asi failed"
+done
+python3 - "$tmp/plain.json" "$tmp/costly.json" <<'PY' || fail "a declared cost is not added as declared"
+import json, sys
+plain, costly = (json.load(open(p))["cycles"] for p in sys.argv[1:3])
+for key in ("intention_step", "reasoning_cycle"):
+    assert 7000 < costly[key]["cycles"] <= plain[key]["cycles"] + 7000, (key, plain[key]["cycles"], costly[key]["cycles"])
+for key in ("belief_update", "plan_selection"):
+    assert costly[key]["cycles"] == plain[key]["cycles"], key
+assert "aslc_action_go" in plain["excluded"] and "aslc_action_go" not in plain["declared"]
+assert costly["declared"] == ["aslc_action_go"] and "aslc_action_go" not in costly["excluded"]
+def calls(path):
+    for c in path:
+        yield c
+        yield from calls(c["path"])
+go = [c for c in calls(costly["intention_step"]["path"]) if c["function"] == "aslc_action_go"]
+assert go and go[0]["kind"] == "declared" and go[0]["cycles"] == 7000, go
+PY
+printf 'action go[cycles(7000)].\nbudget cycles(intention_step, 6999).\n' >"$tmp/budget.asi"
+out=$("$aslc" compile "$tmp/a.asl" --interface "$tmp/budget.asi" --target rp2040 -o "$tmp/a.o" 2>&1)
+status=$?
+[[ $status == 1 && ! -e $tmp/a.o && $out == *"budget.asi:2:1: error: the intention_step phase needs up to"*"more than the budget of 6999 cycles"* &&
+   $out == *"note: the worst path calls"*"aslc_action_go 7000 (declared)"* ]] ||
+  fail "compile over a cycle budget is not an error at the budget with the worst path (status $status): $out"
+"$aslc" compile "$tmp/a.asl" --interface "$tmp/budget.asi" --target host -o "$tmp/a.o" >/dev/null 2>&1 && [[ -s $tmp/a.o ]] ||
+  fail "a cycle budget stops a host compile"
 [[ $failed == 0 ]] && echo "ok"
 exit $failed

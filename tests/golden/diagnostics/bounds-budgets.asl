@@ -8,7 +8,7 @@
 { capacity(seen, 3) }
 // expected-error@-1:3 {{expected '{ capacity(name/arity, N) }' with N a positive integer}}
 { budget(events, 0) }
-// expected-error@-1:3 {{expected '{ budget(name, N) }' with N a positive integer}}
+// expected-error@-1:3 {{expected '{ budget(name, N) }' or '{ budget(cycles(phase), N) }' with N a positive integer}}
 !start.
 +!start <- !!w(1); !!w(2); !!w(3).
 +!w(N) <- .print(N).
