@@ -105,6 +105,9 @@ bool generate(std::unique_ptr<llvm::Module> agent, analysis::Target target, OptL
   if (!backend) return false;
   llvm::TargetOptions options;
   if (target == analysis::Target::Rp2040) options.FloatABIType = llvm::FloatABI::Soft;
+  // LLVM's record of each function's frame (a section never loaded): the
+  // latency analysis checks its stack bound against it (timing/StackDepth.h).
+  options.EmitStackSizeSection = target == analysis::Target::Rp2040;
   // The host object goes into position-independent executables; the
   // RP2040 image is linked at fixed addresses.
   auto reloc = target == analysis::Target::Host ? llvm::Reloc::PIC_ : llvm::Reloc::Static;

@@ -8,6 +8,7 @@
 #include "codegen/Emitter.h"
 #include "driver/Generate.h"
 #include "timing/LoopBounds.h"
+#include "timing/StackDepth.h"
 
 namespace aslc::driver {
 
@@ -25,11 +26,13 @@ std::string microseconds(std::uint64_t cycles) {
   return text;
 }
 
-std::string joined(const std::vector<std::string>& names) {
+std::string joinedWith(const std::vector<std::string>& names, const std::string& separator) {
   std::string text;
-  for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+  for (const std::string& n : names) text += (text.empty() ? "" : separator) + n;
   return text.empty() ? "-" : text;
 }
+
+std::string joined(const std::vector<std::string>& names) { return joinedWith(names, ", "); }
 
 const char* kindName(timing::PathCall::Kind kind) {
   switch (kind) {
@@ -125,6 +128,17 @@ std::optional<timing::LatencyResult> objectLatency(const codegen::AgentModel& mo
   request.declaredCosts = declaredCosts(model);
   timing::LatencyResult result;
   if (!timing::computeLatency(code, request, result, error)) return std::nullopt;
+  timing::StackDepth decoded, recorded;
+  timing::FrameBytes decodedFrames = timing::decodedFrameBytes;
+  if (!timing::worstStack(code, request.stepFunction, decodedFrames, request.recursionBound, decoded, error) ||
+      !timing::worstStack(code, request.stepFunction, timing::recordedFrameBytes(code), request.recursionBound, recorded,
+                          error)) {
+    error = "no stack bound: " + error;
+    return std::nullopt;
+  }
+  result.stackBytes = decoded.bytes;
+  result.stackPath = decoded.path;
+  result.recordedStackBytes = recorded.bytes;
   return result;
 }
 
@@ -161,6 +175,8 @@ void printLatencyText(const timing::LatencyResult& latency, std::ostream& out) {
                   microseconds(p.cycles).c_str());
     out << line << pathText(p.path) << '\n';
   }
+  out << "  stack of one reasoning cycle: " << latency.stackBytes << " bytes below the caller of the step ("
+      << joinedWith(latency.stackPath, " -> ") << ")\n";
   if (!latency.declared.empty()) out << "  declared (the interface's cycles): " << joined(latency.declared) << '\n';
   out << "  excluded (bodies outside the object): " << joined(latency.excluded) << '\n';
 }
@@ -179,6 +195,13 @@ Json latencyJson(const timing::LatencyResult& latency) {
     phase.set("path", pathJson(p.path));
     cycles.set(p.key, phase);
   }
+  Json stack{Json::Object{}};
+  stack.set("bytes", Json{static_cast<double>(latency.stackBytes)});
+  stack.set("recorded_bytes", Json{static_cast<double>(latency.recordedStackBytes)});
+  Json::Array chain;
+  for (const std::string& f : latency.stackPath) chain.push_back(Json{f});
+  stack.set("path", Json{chain});
+  cycles.set("stack", stack);
   for (const auto* list : {&latency.declared, &latency.excluded}) {
     Json::Array names;
     for (const std::string& e : *list) names.push_back(Json{e});

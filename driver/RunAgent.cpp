@@ -170,7 +170,7 @@ std::optional<std::vector<std::string>> buildProgram(const RunOptions& r, const 
     for (const std::string& name : code.externalCallees()) {
       if (!declared.count(name)) names += (names.empty() ? "" : ",") + name;
     }
-    if (!names.empty()) run.insert(run.end(), {"--own-cycles", names});
+    if (!names.empty()) run.insert(run.end(), {"--own-cycles", names, "--step", codegen::entryPoints(model).at(1)});
   }
   if (remote) {
     std::string server = (dir / "environment-server").string();
@@ -401,7 +401,15 @@ int runAgent(const RunOptions& r, const codegen::AgentModel& model, RunFiles& fi
   if (rp2040) {
     if (auto phases = parseJson(readText(dir / "phases.json"))) {
       stats->set("phases_cycles", *phases);
-      if (const Json* own = phases->find("own_max_cycles")) stats->set("cycles", observedCycles(*own));
+      if (const Json* own = phases->find("own_max_cycles")) {
+        Json cycles = observedCycles(*own);
+        if (auto stack = phases->number("own_max_stack")) {
+          Json bytes{Json::Object{}};
+          bytes.set("bytes", Json{*stack});
+          cycles.set("stack", bytes);
+        }
+        stats->set("cycles", cycles);
+      }
     }
   }
   auto state = count(*stats, "status");

@@ -50,6 +50,12 @@ struct LatencyResult {
   std::vector<PhaseCycles> phases;    // in the order of the keys above
   std::vector<std::string> declared;  // functions outside the object costed as declared
   std::vector<std::string> excluded;  // the other functions outside the object the code calls
+  // The worst-case stack of one reasoning cycle below the step function's
+  // caller (timing/StackDepth.h): from the decoded frames, the deepest
+  // chain of calls, and the same from LLVM's frame records.
+  std::uint64_t stackBytes = 0;
+  std::vector<std::string> stackPath;
+  std::uint64_t recordedStackBytes = 0;
 };
 
 struct LatencyRequest {

@@ -96,6 +96,12 @@ bool isMappingSymbol(llvm::StringRef name, char kind) {
   return name.size() >= 2 && name[0] == '$' && name[1] == kind && (name.size() == 2 || name[2] == '.');
 }
 
+// The number in "#N]" of a printed load ("ldrb r1, [r1, #4]"), or -1.
+long printedOffset(const std::string& text) {
+  auto hash = text.find('#');
+  return hash == std::string::npos ? -1 : std::strtol(text.c_str() + hash + 1, nullptr, 0);
+}
+
 // What the instruction does to control flow and registers.
 void classify(const Disassembler& d, const llvm::MCInst& inst, Instruction& out) {
   const llvm::MCInstrDesc& desc = d.instrInfo->get(inst.getOpcode());
@@ -125,6 +131,15 @@ void classify(const Disassembler& d, const llvm::MCInst& inst, Instruction& out)
   if ((op == "tMOVr" || op == "tADDhirr") && firstRegister() == 15) out.writesPc = true;
   if (op == "tMOVr" && inst.getNumOperands() > 1 && inst.getOperand(1).isReg()) {
     out.copiedRegister = d.number(inst.getOperand(1).getReg());
+  }
+  // The stack pointer's moves, in bytes (push and pop move sp without
+  // naming it as an operand they define).
+  long words = static_cast<long>(out.listRegisters) + (out.listHasLrOrPc ? 1 : 0);
+  if (op == "tPUSH") out.stackAdjust = 4 * words;
+  if (op == "tPOP") out.stackAdjust = -4 * words;
+  if (op == "tSUBspi" || op == "tADDspi") {
+    out.stackAdjust = (op == "tSUBspi" ? 1 : -1) * printedOffset(out.text);
+    out.writtenRegisters &= ~(1u << 13);
   }
   if (op == "tMOVi8" && inst.getNumOperands() > 2 && inst.getOperand(2).isImm()) {
     out.movedRegister = firstRegister();
@@ -158,11 +173,6 @@ void classify(const Disassembler& d, const llvm::MCInst& inst, Instruction& out)
   }
 }
 
-// The number in "#N]" of a printed load ("ldrb r1, [r1, #4]"), or -1.
-long printedOffset(const std::string& text) {
-  auto hash = text.find('#');
-  return hash == std::string::npos ? -1 : std::strtol(text.c_str() + hash + 1, nullptr, 0);
-}
 
 // The number of cases of a switch whose table jump follows `before`: the
 // guard `cmp rI, #M` then `bhi` to the default (or `bls` past a branch to
@@ -242,6 +252,50 @@ bool readLoopMarks(const llvm::object::ObjectFile& file, const std::map<std::pai
       }
       // REL: the addend is the word itself, from the symbol's value.
       marks.push_back({reloc->second.symbolSection, reloc->second.symbolValue + word(at), word(at + 4)});
+    }
+  }
+  return true;
+}
+
+// LLVM's frame records (.stack_sizes): per function, its address as a
+// 32-bit word relocated against its code section, then the frame's bytes
+// as ULEB128.
+bool readRecordedFrames(const llvm::object::ObjectFile& file,
+                        const std::map<std::pair<unsigned, std::uint64_t>, Relocation>& relocations,
+                        const std::vector<Function>& functions, std::map<std::string, std::uint64_t>& frames,
+                        std::string& error) {
+  for (const llvm::object::SectionRef& section : file.sections()) {
+    auto name = section.getName();
+    if (!name || *name != ".stack_sizes") continue;
+    auto contents = section.getContents();
+    if (!contents) continue;
+    const auto* b = reinterpret_cast<const std::uint8_t*>(contents->data());
+    std::size_t size = contents->size();
+    unsigned index = static_cast<unsigned>(section.getIndex());
+    for (std::size_t at = 0; at < size;) {
+      auto reloc = relocations.find({index, at});
+      if (reloc == relocations.end() || at + 4 > size) {
+        error = "the section .stack_sizes is malformed";
+        return false;
+      }
+      std::uint64_t address = reloc->second.symbolValue +
+                              (std::uint32_t{b[at]} | std::uint32_t{b[at + 1]} << 8 | std::uint32_t{b[at + 2]} << 16 |
+                               std::uint32_t{b[at + 3]} << 24);
+      address &= ~std::uint64_t{1};
+      at += 4;
+      std::uint64_t bytes = 0;
+      for (unsigned shift = 0;; shift += 7) {
+        if (at >= size || shift > 56) {
+          error = "the section .stack_sizes is malformed";
+          return false;
+        }
+        std::uint8_t byte = b[at++];
+        bytes |= std::uint64_t{byte & 0x7fu} << shift;
+        if (!(byte & 0x80)) break;
+      }
+      for (const Function& f : functions) {
+        if (f.section == reloc->second.symbolSection && f.address == address) frames[f.name] = bytes;
+      }
     }
   }
   return true;
@@ -357,6 +411,7 @@ bool decodeThumbObject(std::string_view objectBytes, ThumbCode& out, std::string
     out.functions.push_back(std::move(f));
   }
   for (auto& [index, marks] : mapping) std::sort(marks.begin(), marks.end());
+  if (!readRecordedFrames(file, relocations, out.functions, out.recordedFrames, error)) return false;
   auto isData = [&](unsigned section, std::uint64_t offset) {
     bool data = false;
     for (auto [at, kind] : mapping[section]) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +45,9 @@ struct Instruction {
   int copiedRegister = -1;
   // The registers the instruction writes (numbers 0-15).
   std::uint32_t writtenRegisters = 0;
+  // The bytes push and sub sp move the stack pointer down (pop and add sp:
+  // negative). A write of sp in another form has writtenRegisters bit 13.
+  std::int64_t stackAdjust = 0;
 };
 
 struct Function {
@@ -65,6 +69,9 @@ struct LoopMark {
 struct ThumbCode {
   std::vector<Function> functions;
   std::vector<LoopMark> loopMarks;  // from the section .aslc.loop_bounds
+  // LLVM's record of each function's frame in bytes (the section
+  // .stack_sizes, -stack-size-section), by function name.
+  std::map<std::string, std::uint64_t> recordedFrames;
   const Function* find(std::string_view name) const;
   // The functions the code calls that it does not define (sorted).
   std::vector<std::string> externalCallees() const;

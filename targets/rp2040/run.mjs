@@ -2,7 +2,7 @@
 // Runs a bare-metal Thumb program (an ELF linked with rp2040.ld) in the
 // rp2040js RP2040 emulator, with semihosting I/O and per-phase cycle counts.
 //   node run.mjs ELF [--max-cycles N] [--phases OUT.json] [--environment PROGRAM]
-//                    [--profile OUT.json] [--own-cycles FUNCTION,...]
+//                    [--profile OUT.json] [--own-cycles FUNCTION,...] [--step FUNCTION]
 // Exit status: the program's own (semihosting exit), 2 usage or bad ELF,
 // 124 --max-cycles reached, 125 the program did something the emulator
 // cannot run (see docs/targets.md).
@@ -45,8 +45,8 @@ class Stop extends Error {
 
 function parseArgs(argv) {
   const usage =
-    'usage: run.mjs ELF [--max-cycles N] [--phases OUT.json] [--environment PROGRAM] [--profile OUT.json] [--own-cycles FUNCTION,...]';
-  const options = { elf: null, maxCycles: Infinity, phases: null, environment: null, profile: null, ownCycles: null };
+    'usage: run.mjs ELF [--max-cycles N] [--phases OUT.json] [--environment PROGRAM] [--profile OUT.json] [--own-cycles FUNCTION,...] [--step FUNCTION]';
+  const options = { elf: null, maxCycles: Infinity, phases: null, environment: null, profile: null, ownCycles: null, step: null };
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i];
     if (arg === '--max-cycles' && /^[0-9]+$/.test(argv[i + 1] ?? '')) options.maxCycles = Number(argv[++i]);
@@ -54,6 +54,7 @@ function parseArgs(argv) {
     else if (arg === '--environment' && argv[i + 1] !== undefined) options.environment = argv[++i];
     else if (arg === '--profile' && argv[i + 1] !== undefined) options.profile = argv[++i];
     else if (arg === '--own-cycles' && argv[i + 1] !== undefined) options.ownCycles = argv[++i].split(',').filter((n) => n);
+    else if (arg === '--step' && argv[i + 1] !== undefined) options.step = argv[++i];
     else if (!arg.startsWith('-') && options.elf === null) options.elf = arg;
     else throw new Stop(EXIT_USAGE, `bad argument '${arg}'\n${usage}`);
   }
@@ -108,20 +109,26 @@ function functionAddresses(path, names) {
 // --own-cycles: per phase, the most cycles one entry spent in its own code,
 // outside the calls of the named functions (what a static bound that leaves
 // their bodies out bounds). A call is left from its first instruction until
-// control returns to its caller's lr.
+// control returns to its caller's lr. With --step, also the deepest the
+// object's own code takes the stack below sp at the step function's entry
+// (what the static stack bound bounds: named functions' frames left out).
 class OwnCycles {
-  constructor(addresses) {
+  constructor(addresses, stepAddress) {
     this.addresses = addresses;
     this.inside = null; // { returnTo, sp } while in a named function
     this.phase = 0;
     this.cycles = 0;
     this.max = new Map();
+    this.stepAddress = stepAddress;
+    this.step = null; // { returnTo, sp } while in the step function
+    this.maxStack = 0;
   }
   // Before an instruction at `pc` runs.
   enter(core, pc) {
     if (this.inside === null && this.addresses.has(pc)) {
       this.inside = { returnTo: core.LR & ~1, sp: core.SP >>> 0 };
     }
+    if (this.step === null && pc === this.stepAddress) this.step = { returnTo: core.LR & ~1, sp: core.SP >>> 0 };
     return this.inside === null;
   }
   // After it ran, `cycles` cycles long, in `phase` (the phase it ran in),
@@ -133,7 +140,9 @@ class OwnCycles {
       this.cycles = 0;
     }
     if (own && phase !== 0) this.cycles += cycles;
+    if (own && this.step) this.maxStack = Math.max(this.maxStack, this.step.sp - (core.SP >>> 0));
     if (this.inside && (core.PC & ~1) === this.inside.returnTo && core.SP >>> 0 >= this.inside.sp) this.inside = null;
+    if (this.step && (core.PC & ~1) === this.step.returnTo && core.SP >>> 0 >= this.step.sp) this.step = null;
   }
   finish() {
     this.after({ PC: 0, SP: 0, LR: 0 }, false, 0, 0);
@@ -285,7 +294,11 @@ async function run(options) {
   // Silicon's RAM starts with garbage; a pattern shows a missing .bss clear.
   mcu.sram.fill(0xa5);
   loadElf(mcu, options.elf);
-  if (options.ownCycles) own = new OwnCycles(functionAddresses(options.elf, options.ownCycles));
+  if (options.ownCycles) {
+    const [step] = options.step ? [...functionAddresses(options.elf, [options.step])] : [];
+    if (options.step && step === undefined) throw new Stop(EXIT_USAGE, `${options.elf}: no function ${options.step}`);
+    own = new OwnCycles(functionAddresses(options.elf, options.ownCycles), step ?? null);
+  }
   core.VTOR = FLASH; // no boot ROM, no boot2: start from our vector table
   core.reset();
   const reset = mcu.readUint32(FLASH + 4);
@@ -361,6 +374,7 @@ async function run(options) {
     if (own) {
       own.finish();
       report.own_max_cycles = Object.fromEntries([...own.max].sort((a, b) => a[0] - b[0]).map(([id, n]) => [String(id), n]));
+      if (options.step) report.own_max_stack = own.maxStack;
     }
     try {
       writeFileSync(options.phases, JSON.stringify(report, null, 2) + '\n');

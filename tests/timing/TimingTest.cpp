@@ -19,6 +19,7 @@
 #include "timing/CycleTable.h"
 #include "timing/Latency.h"
 #include "timing/LoopBounds.h"
+#include "timing/StackDepth.h"
 #include "timing/ThumbCode.h"
 
 namespace aslc::timing {
@@ -139,24 +140,35 @@ TEST(CycleTables, EmulatorTableMatchesRp2040js) {
 }
 
 // Every instruction of every test agent's object has a row in both tables.
-TEST(CycleTables, EveryInstructionOfTheTestAgentsHasARow) {
-  std::vector<std::pair<std::string, std::vector<std::string>>> agents;
-  std::string root = ASLC_TEST_ROOT;
-  agents.push_back({root + "/examples/maze/maze.asl", {root + "/targets/pololu-3pi-2040/pololu-3pi-2040.asi"}});
-  for (const char* folder : {"/tests/conformance", "/tests/bounds"}) {
-    for (const auto& entry : fs::directory_iterator(root + folder)) {
-      if (entry.path().extension() == ".asl") agents.push_back({entry.path().string(), {}});
+// The decoded objects of the maze agent, the conformance programs and the
+// bounds tests (those that compile), made once for the tests below.
+const std::vector<std::pair<std::string, ThumbCode>>& testAgentCode() {
+  static const std::vector<std::pair<std::string, ThumbCode>> decoded = [] {
+    std::vector<std::pair<std::string, std::vector<std::string>>> agents;
+    std::string root = ASLC_TEST_ROOT;
+    agents.push_back({root + "/examples/maze/maze.asl", {root + "/targets/pololu-3pi-2040/pololu-3pi-2040.asi"}});
+    for (const char* folder : {"/tests/conformance", "/tests/bounds"}) {
+      for (const auto& entry : fs::directory_iterator(root + folder)) {
+        if (entry.path().extension() == ".asl") agents.push_back({entry.path().string(), {}});
+      }
     }
-  }
-  std::size_t compiled = 0, instructions = 0;
+    std::vector<std::pair<std::string, ThumbCode>> out;
+    for (const auto& [path, interfaces] : agents) {
+      std::string object, error;
+      if (!compileAgent(path, interfaces, object)) continue;  // some bounds tests are errors on purpose
+      ThumbCode code;
+      if (!decodeThumbObject(object, code, error)) ADD_FAILURE() << path << ": " << error;
+      out.push_back({path, std::move(code)});
+    }
+    return out;
+  }();
+  return decoded;
+}
+
+TEST(CycleTables, EveryInstructionOfTheTestAgentsHasARow) {
+  std::size_t instructions = 0;
   std::set<std::string> missing;
-  for (const auto& [path, interfaces] : agents) {
-    std::string object;
-    if (!compileAgent(path, interfaces, object)) continue;  // some bounds tests are errors on purpose
-    ++compiled;
-    ThumbCode code;
-    std::string error;
-    ASSERT_TRUE(decodeThumbObject(object, code, error)) << path << ": " << error;
+  for (const auto& [path, code] : testAgentCode()) {
     for (const Function& f : code.functions) {
       for (const Instruction& i : f.code) {
         ++instructions;
@@ -166,9 +178,29 @@ TEST(CycleTables, EveryInstructionOfTheTestAgentsHasARow) {
       }
     }
   }
-  EXPECT_GT(compiled, 50u);
+  EXPECT_GT(testAgentCode().size(), 50u);
   EXPECT_GT(instructions, 10000u);
   for (const std::string& m : missing) ADD_FAILURE() << "no cycle row for " << m;
+}
+
+// Every function's frame decoded from its pushes and sp subtractions is
+// the frame LLVM recorded for it (.stack_sizes): the stack bound's two ways.
+TEST(StackDepth, DecodedFramesAreLlvmsRecords) {
+  std::size_t functions = 0, withFrame = 0;
+  for (const auto& [path, code] : testAgentCode()) {
+    for (const Function& f : code.functions) {
+      ++functions;
+      std::uint64_t decoded = 0;
+      std::string error;
+      ASSERT_TRUE(decodedFrameBytes(f, decoded, error)) << path << ": " << error;
+      auto recorded = code.recordedFrames.find(f.name);
+      ASSERT_NE(recorded, code.recordedFrames.end()) << path << ": no record for " << f.name;
+      EXPECT_EQ(decoded, recorded->second) << path << ": " << f.name;
+      if (decoded > 0) ++withFrame;
+    }
+  }
+  EXPECT_GT(functions, 1000u);
+  EXPECT_GT(withFrame, functions / 2);  // most functions push something
 }
 
 // The step's latency of a conformance case under the emulator table, its

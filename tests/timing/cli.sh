@@ -24,6 +24,8 @@ for phase in belief_update plan_selection intention_step reasoning_cycle; do
   grep -Eq "^  $phase +[0-9]+ +[0-9]+\.[0-9]{3}  " <<<"$text" || fail "the table has no row for $phase"
 done
 [[ $text == *"latency (silicon timing, 125 MHz)"* ]] || fail "the table does not name the model and clock"
+grep -Eq "^  stack of one reasoning cycle: [1-9][0-9]* bytes below the caller of the step \(agent_step -> " <<<"$text" ||
+  fail "the table has no stack line"
 
 "$aslc" analyze "${agent[@]}" --timing emulator --format json 2>/dev/null | python3 -c '
 import json, sys
@@ -36,6 +38,9 @@ for key in ("belief_update", "plan_selection", "intention_step", "reasoning_cycl
     assert abs(phase["us"] - phase["cycles"] / 125) < 1e-9, key
 assert report["ram_bytes"] == 88, report["ram_bytes"]  # the bounds are still there
 assert "aslc_hook_phase" in cycles["excluded"]
+stack = cycles["stack"]
+assert stack["bytes"] > 0 and stack["bytes"] == stack["recorded_bytes"], stack
+assert stack["path"][0] == "agent_step", stack
 ' || fail "the JSON lacks the cycles object or its keys"
 
 out=$("$aslc" analyze tests/conformance/08-constraint-bind.asl --timing emulator 2>&1 >/dev/null)

@@ -4,7 +4,9 @@
 # (aslc run --target rp2040 --stats: `cycles`) is at most the bound
 # `aslc analyze --timing emulator` computes (`cycles.KEY.cycles`), and the
 # silicon bound is at least the emulator's. Prints the ratio bound /
-# observed per phase (the tightness).
+# observed per phase (the tightness). The same for the stack of one
+# reasoning cycle (`cycles.stack.bytes`), whose bound must also be the same
+# from the decoded prologues and from LLVM's frame records.
 #   maze:        the maze agent on every example maze
 #   conformance: the conformance programs the analysis bounds today (each
 #                must still be bounded: a program that loses its bound fails)
@@ -32,6 +34,13 @@ for key in ("belief_update", "plan_selection", "intention_step"):
     verdict = "ok" if seen <= bound <= high else "FAIL"
     ok &= verdict == "ok"
     print(f"{verdict} {name} {key}: observed {seen:.0f} <= bound {bound:.0f} (ratio {bound / max(seen, 1):.2f}); silicon {high:.0f}")
+# The stack: observed <= bound, and the bound is the same from the decoded
+# prologues and from LLVM's frame records, under either table.
+stack, seen = emulator["cycles"]["stack"], observed.get("stack", {}).get("bytes")
+same = stack["bytes"] == stack["recorded_bytes"] == silicon["cycles"]["stack"]["bytes"]
+verdict = "ok" if seen is not None and 0 < seen <= stack["bytes"] and same else "FAIL"
+ok &= verdict == "ok"
+print(f"{verdict} {name} stack: observed {seen} <= bound {stack['bytes']} bytes (LLVM's records: {stack['recorded_bytes']})")
 sys.exit(0 if ok else 1)
 PY
 }
