@@ -72,8 +72,11 @@ const char* const kAnalyzeHelp =
     "                        of belief update, plan selection, intention step and the\n"
     "                        reasoning cycle, from the agent's Thumb code (-Os), with\n"
     "                        the cycle table of MODEL: silicon (the Cortex-M0+\n"
-    "                        manual's figures) or emulator (rp2040js's count)\n"
-    "                        (docs/bounds.md, \"Latency\")\n"
+    "                        manual's figures) or emulator (rp2040js's count), and\n"
+    "                        the stack of one cycle (docs/bounds.md, \"Latency\");\n"
+    "                        code with no bound is an error. none: no latency.\n"
+    "                        [silicon with --board, where code with no bound is a\n"
+    "                        line of the report; else none]\n"
     "  --verify              check the diagnostics against the 'expected-error {{...}}'\n"
     "                        comments in the sources instead of printing them\n"
     "  -h, --help            show this help\n"
@@ -87,7 +90,9 @@ struct Request {
   Mode mode = Mode::Check;
   analysis::Target target = analysis::Target::Rp2040;
   bool json = false;
-  std::optional<timing::TimingModel> timing;  // --timing: bound the latency
+  std::optional<timing::TimingModel> timing;  // bound the latency with this model
+  bool timingAsked = false;  // --timing MODEL given: no bound is an error, not a line of the report
+  bool timingOff = false;    // --timing none
   std::string agentPath;
   std::vector<std::string> interfacePaths;
   IncludeSearch includes;
@@ -134,8 +139,12 @@ Request parseArguments(Arguments& args, Mode mode) {
       else if (*format == "json") r.json = true;
       else throw UsageError{"invalid value '" + *format + "' for --format; expected text or json"};
     } else if (auto model = mode == Mode::Analyze ? args.value("--timing") : std::nullopt) {
+      r.timingOff = *model == "none";
       r.timing = timing::parseModel(*model);
-      if (!r.timing) throw UsageError{"invalid value '" + *model + "' for --timing; expected silicon or emulator"};
+      r.timingAsked = r.timing.has_value();
+      if (!r.timing && !r.timingOff) {
+        throw UsageError{"invalid value '" + *model + "' for --timing; expected silicon, emulator or none"};
+      }
     } else if (mode == Mode::Parse && args.flag("--dump-ast")) {
       r.dumpAst = true;
     } else if (mode == Mode::Parse && args.flag("--print-jason")) {
@@ -152,6 +161,10 @@ Request parseArguments(Arguments& args, Mode mode) {
   }
   if (!r.help && r.agentPath.empty()) throw UsageError{"no agent file given"};
   if (r.timing && r.target != analysis::Target::Rp2040) throw UsageError{"--timing needs --target rp2040"};
+  // A board's agent is bounded in time as well as in memory, unless asked not to.
+  if (mode == Mode::Analyze && !r.board.empty() && r.target == analysis::Target::Rp2040 && !r.timingOff && !r.timing) {
+    r.timing = timing::TimingModel::Silicon;
+  }
   if (!r.board.empty()) r.interfacePaths.insert(r.interfacePaths.begin(), boardInterface(r.board));
   return r;
 }
@@ -197,18 +210,20 @@ void printTotals(const DiagnosticEngine& diags) {
   std::cerr << text << " generated\n";
 }
 
-// The latency of the agent's code (with --timing) and its cycle budgets
-// checked; an error (reported) where some code has no bound or a budget is
-// exceeded.
+// The latency of the agent's code (with a model) and its cycle budgets
+// checked; an error (reported) where a budget is exceeded, or where some
+// code has no bound and the latency was `asked` for (else `unbounded` says
+// why).
 std::optional<timing::LatencyResult> boundLatency(const Frontend& front, std::optional<timing::TimingModel> model,
-                                                  DiagnosticEngine& diags) {
+                                                  bool asked, std::string& unbounded, DiagnosticEngine& diags) {
   auto agent = codegen::lowerAgent(*front.program, *front.bounds, "agent", diags);
   if (!agent) return std::nullopt;
   std::optional<timing::LatencyResult> latency;
   if (model) {
     std::string error;
     latency = agentLatency(*agent, *model, codegen::OptLevel::Os, error);
-    if (!latency) diags.report(DiagId::AnalysisLimit, {}, {"no latency bound: " + error});
+    if (!latency && asked) diags.report(DiagId::AnalysisLimit, {}, {"no latency bound: " + error});
+    if (!latency) unbounded = error;
   }
   // Budgets are silicon cycles, whichever model the table shows.
   if (latency || !model) checkCycleBudgets(*front.bounds, *agent, codegen::OptLevel::Os, diags);
@@ -230,10 +245,11 @@ int run(Arguments& args, Mode mode) {
   runFrontend(r.agentPath, r.interfacePaths, r.includes, mode == Mode::Parse, r.target, sources, diags, front);
   std::optional<timing::LatencyResult> latency;
   bool budgets = r.target == analysis::Target::Rp2040 && front.bounds && !front.bounds->cycleBudgets.empty();
+  std::string unbounded;  // why the latency has no bound, if it was not asked for
   // check and analyze check the cycle budgets as they check the others.
   if (front.bounds && ((mode == Mode::Analyze && r.timing) || (mode != Mode::Parse && budgets)) &&
       front.bounds->complete && !diags.hasErrors()) {
-    latency = boundLatency(front, r.timing, diags);
+    latency = boundLatency(front, mode == Mode::Analyze ? r.timing : std::nullopt, r.timingAsked, unbounded, diags);
   }
   diags.finish();
 
@@ -244,19 +260,21 @@ int run(Arguments& args, Mode mode) {
     printSummary(*front.agent, front.interface, sources, std::cout);
   }
   if (front.bounds && mode == Mode::Analyze) {
-    if (r.json && latency) {
-      // The bounds' JSON with the latency's `cycles` object added.
+    if (r.json && (latency || !unbounded.empty())) {
+      // The bounds' JSON with the latency's `cycles` object, or why there
+      // is none, added; on one line as the bounds are.
       std::ostringstream bounds;
       analysis::printBoundsJson(*front.bounds, r.agentPath, bounds);
       std::optional<Json> all = parseJson(bounds.str());
-      if (all) all->set("cycles", latencyJson(*latency));
-      if (all) writeJson(std::cout, *all);
+      if (all) all->set(latency ? "cycles" : "latency_unbounded", latency ? latencyJson(*latency) : Json{unbounded});
+      if (all) writeJson(std::cout, *all, -1);
       std::cout << '\n';
     } else if (r.json) {
       analysis::printBoundsJson(*front.bounds, r.agentPath, std::cout);
     } else {
       analysis::printBoundsText(*front.bounds, r.agentPath, std::cout);
       if (latency) printLatencyText(*latency, std::cout);
+      if (!unbounded.empty()) std::cout << "\n  latency: no bound: " << unbounded << " (docs/bounds.md, \"Latency\")\n";
     }
   }
   if (r.diagnostics.format == DiagnosticFlags::Format::Text) printTotals(diags);

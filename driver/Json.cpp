@@ -185,7 +185,8 @@ void writeNumber(std::ostream& out, double n) {
 std::optional<Json> parseJson(std::string_view text) { return Reader(text).document(); }
 
 void writeJson(std::ostream& out, const Json& json, int indent) {
-  std::string pad(static_cast<std::size_t>(indent) + 2, ' ');
+  bool compact = indent < 0;
+  std::string pad(compact ? 0 : static_cast<std::size_t>(indent) + 2, ' ');
   std::visit(
       [&](const auto& v) {
         using T = std::decay_t<decltype(v)>;
@@ -201,10 +202,19 @@ void writeJson(std::ostream& out, const Json& json, int indent) {
           // Arrays of scalars or short arrays stay on one line ([row, col] pairs).
           out << '[';
           for (std::size_t k = 0; k < v.size(); ++k) {
-            if (k) out << ", ";
+            if (k) out << (compact ? "," : ", ");
             writeJson(out, v[k], indent);
           }
           out << ']';
+        } else if (compact) {
+          out << '{';
+          for (std::size_t k = 0; k < v.size(); ++k) {
+            if (k) out << ',';
+            writeString(out, v[k].name);
+            out << ':';
+            writeJson(out, v[k].value, indent);
+          }
+          out << '}';
         } else {
           out << "{";
           for (std::size_t k = 0; k < v.size(); ++k) {

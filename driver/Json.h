@@ -37,6 +37,7 @@ struct Json::Member {
 // Null if `text` is not one JSON value.
 std::optional<Json> parseJson(std::string_view text);
 // Numbers with no fraction print as integers.
+// Indented by `indent`; on one line, with no spaces, if it is negative.
 void writeJson(std::ostream& out, const Json& json, int indent = 0);
 
 }  // namespace aslc::driver

@@ -13,7 +13,7 @@ fail() { echo "FAIL: $*"; failed=1; }
 agent=(examples/maze/maze.asl --board pololu-3pi-2040)
 
 help=$("$aslc" analyze --help)
-[[ $help == *"--timing MODEL"*silicon*emulator* ]] || fail "analyze --help does not describe --timing silicon|emulator"
+[[ $help == *"--timing MODEL"*silicon*emulator*none* ]] || fail "analyze --help does not describe --timing silicon|emulator|none"
 "$aslc" analyze "${agent[@]}" --timing fast >/dev/null 2>&1
 [[ $? == 2 ]] || fail "--timing fast is not a usage error"
 "$aslc" analyze "${agent[@]}" --target host --timing silicon >/dev/null 2>&1
@@ -47,6 +47,25 @@ out=$("$aslc" analyze tests/conformance/08-constraint-bind.asl --timing emulator
 status=$?
 [[ $status == 1 && $out == *"error: no latency bound: recursion has no bound"*"solve -> solve"* ]] ||
   fail "an unbounded agent is not an error naming its recursion (status $status): $out"
+# With a board the silicon latency is in the report by default; --timing
+# none and the host target leave it out; code with no bound is then a line
+# of the report (status 0), not an error.
+text=$("$aslc" analyze "${agent[@]}" 2>/dev/null) || fail "analyze with a board failed"
+[[ $text == *"latency (silicon timing, 125 MHz)"* ]] || fail "a board's analysis has no latency by default"
+text=$("$aslc" analyze "${agent[@]}" --timing none 2>/dev/null) || fail "analyze --timing none failed"
+[[ $text != *latency* ]] || fail "--timing none still bounds the latency"
+text=$("$aslc" analyze "${agent[@]}" --target host 2>/dev/null) || fail "analyze --target host with a board failed"
+[[ $text != *latency* ]] || fail "the host target gets a latency"
+text=$("$aslc" analyze tests/conformance/08-constraint-bind.asl --board pololu-3pi-2040 2>/dev/null)
+status=$?
+[[ $status == 0 && $text == *"latency: no bound: recursion has no bound"* ]] ||
+  fail "an unbounded agent with a board is not a line of the report (status $status)"
+"$aslc" analyze tests/conformance/08-constraint-bind.asl --board pololu-3pi-2040 --format json 2>/dev/null | python3 -c '
+import json, sys
+report = json.load(sys.stdin)
+assert "cycles" not in report and "recursion has no bound" in report["latency_unbounded"], report
+' || fail "the JSON of an unbounded agent with a board lacks latency_unbounded"
+
 # Declared costs: an action's `[cycles(N)]` raises every phase that can call
 # it once (the agent below acts once per step) to more than N and at most N
 # over its bound without (its worst path may go elsewhere then), and the
