@@ -128,6 +128,7 @@ class Emitter {
     rtUnifyArgs_ = declare("aslc_rt_unify_args", i32_, {ptr_, ptr_, i32_, ptr_, ptr_, ptr_});
     rtUnifyEvent_ = declare("aslc_rt_unify_event", i32_, {ptr_, i32_, ptr_, i32_, ptr_, ptr_, ptr_});
     rtUndo_ = declare("aslc_rt_undo", v, {ptr_, ptr_, i32_});
+    loopMark_ = declare(kLoopMarkFunction, v, {i32_});
     rtTest_ = declare("aslc_rt_test", i32_, {ptr_, ptr_, ptr_, ptr_});
     rtArgInt_ = declare("aslc_rt_arg_int", i32_, {ptr_, ptr_, ptr_, ptr_});
     rtArgFloat_ = declare("aslc_rt_arg_float", i32_, {ptr_, ptr_, ptr_, ptr_});
@@ -347,6 +348,8 @@ class Emitter {
       b_.CreateBr(next);
     }
     b_.SetInsertPoint(next);
+    // Each round takes the next belief: at most the predicate's capacity.
+    if (!way) b_.CreateCall(loopMark_, {u32(kLoopConstantMark + m_.predicates[q.predicate].capacity)});
     b_.CreateStore(b_.CreateAdd(b_.CreateLoad(i32_, index), u32(1)), index);
     if (way) b_.CreateStore(u32(0), way);
     b_.CreateBr(test);
@@ -1069,7 +1072,8 @@ class Emitter {
   std::vector<GlobalVariable*> beliefStores_;
   Function *rtInit_, *rtStep_, *rtStats_, *rtUnifyArgs_, *rtUnifyEvent_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,
       *rtPrint_, *rtBeliefMatch_, *rtAdd_, *rtRemove_, *rtReplace_, *rtPercept_, *rtPostGoal_,
-      *rtPostGoal0_, *rtFramesOf_, *rtPerceptFlip_, *rtFault_, *rtSolverReset_, *rtSolverMark_, *rtSolverCut_, *rtRuleFirst_, *rtRuleNext_;
+      *rtPostGoal0_, *rtFramesOf_, *rtPerceptFlip_, *rtFault_, *rtSolverReset_, *rtSolverMark_, *rtSolverCut_, *rtRuleFirst_, *rtRuleNext_,
+      *loopMark_;
 };
 
 }  // namespace

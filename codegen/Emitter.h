@@ -4,6 +4,7 @@
 // functions, the percept poll), plus the exported P_init / P_step / P_stats.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,13 @@ std::unique_ptr<llvm::Module> emitAgent(const AgentModel& model, llvm::LLVMConte
 
 // The object's exported symbols: PREFIX_init, PREFIX_step, PREFIX_stats.
 std::vector<std::string> entryPoints(const AgentModel& model);
+
+// A loop-bound mark in the emitted IR (runtime/src/loop_bound.h): a call of
+// this function with the mark's kind, which generate() turns into the mark
+// on rp2040 and drops elsewhere.
+inline constexpr const char* kLoopMarkFunction = "aslc.loop_mark";
+// The kind of a mark bounding a loop's rounds by the constant `rounds`.
+inline constexpr std::uint32_t kLoopConstantMark = 0x10000;
 
 // The C names of an interface function: aslc_action_NAME, aslc_percept_NAME.
 std::string actionSymbol(const std::string& name);

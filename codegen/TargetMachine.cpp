@@ -1,8 +1,12 @@
 #include "codegen/TargetMachine.h"
 
+#include "codegen/Emitter.h"
+
 #include <mutex>
 
 #include <llvm/Bitcode/BitcodeReader.h>
+#include <llvm/IR/InlineAsm.h>
+#include <llvm/IR/Instructions.h>
 #include <llvm/IR/LegacyPassManager.h>
 #include <llvm/IR/Verifier.h>
 #include <llvm/Linker/Linker.h>
@@ -95,6 +99,31 @@ bool linkRuntime(llvm::Module& agent, analysis::Target target, std::string& erro
   return true;
 }
 
+// The loop-bound marks of the emitted code (Emitter.h, kLoopMarkFunction):
+// on rp2040 each becomes the mark runtime/src/loop_bound.h writes, an entry
+// in the unloaded section .aslc.loop_bounds; elsewhere nothing.
+void lowerLoopMarks(llvm::Module& agent, analysis::Target target) {
+  llvm::Function* marker = agent.getFunction(kLoopMarkFunction);
+  if (!marker) return;
+  auto* type = llvm::FunctionType::get(llvm::Type::getVoidTy(agent.getContext()),
+                                       {llvm::Type::getInt32Ty(agent.getContext())}, false);
+  auto* mark = llvm::InlineAsm::get(type,
+                                    "0:\n\t.pushsection .aslc.loop_bounds,\"\",%progbits\n\t.long 0b\n\t.long ${0:c}\n\t"
+                                    ".popsection",
+                                    "i", /*hasSideEffects=*/true);
+  std::vector<llvm::CallInst*> calls;
+  for (llvm::User* user : marker->users()) {
+    if (auto* call = llvm::dyn_cast<llvm::CallInst>(user)) calls.push_back(call);
+  }
+  for (llvm::CallInst* call : calls) {
+    if (target == analysis::Target::Rp2040) {
+      llvm::CallInst::Create(type, mark, {call->getArgOperand(0)}, "", call);
+    }
+    call->eraseFromParent();
+  }
+  marker->eraseFromParent();
+}
+
 }  // namespace
 
 bool generate(std::unique_ptr<llvm::Module> agent, analysis::Target target, OptLevel level, OutputKind kind,
@@ -118,6 +147,7 @@ bool generate(std::unique_ptr<llvm::Module> agent, analysis::Target target, OptL
   agent->setDataLayout(machine->createDataLayout());
   agent->setTargetTriple(spec.triple);
   if (!linkRuntime(*agent, target, error)) return false;
+  lowerLoopMarks(*agent, target);
   llvm::internalizeModule(*agent, [&](const llvm::GlobalValue& value) {
     return std::find(exports.begin(), exports.end(), value.getName().str()) != exports.end();
   });

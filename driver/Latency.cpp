@@ -71,6 +71,42 @@ Json pathJson(const std::vector<timing::PathCall>& path) {
 }
 
 
+// The most calls runtime/src/terms.c's solve makes proving the goals
+// `todo` (pool offsets, the first goal first): one per goal it meets and
+// one at the end, the rest of the list proved again after each side of a
+// `|` and after a `not`. Saturates at `kMany`.
+constexpr std::uint64_t kManyTestCalls = std::uint64_t{1} << 32;
+std::uint64_t testCalls(const std::vector<codegen::Cell>& pool, std::vector<std::uint32_t>& todo, unsigned depth) {
+  if (todo.empty()) return 1;
+  if (depth > 256) return kManyTestCalls;  // deeper than any expression the checks accept
+  std::uint32_t at = todo.back();
+  const codegen::Cell& e = pool[at];
+  auto sum = [](std::uint64_t a, std::uint64_t b) { return std::min(kManyTestCalls, a + b); };
+  std::uint32_t lhs = at + 1, rhs = at + 1 + pool[at + 1].size;
+  todo.pop_back();
+  std::uint64_t calls = 1;
+  if (e.tag == codegen::kOp && e.value == codegen::kAnd) {
+    todo.push_back(rhs);
+    todo.push_back(lhs);
+    calls = sum(calls, testCalls(pool, todo, depth + 1));
+    todo.resize(todo.size() - 2);
+  } else if (e.tag == codegen::kOp && e.value == codegen::kOr) {
+    for (std::uint32_t side : {lhs, rhs}) {
+      todo.push_back(side);
+      calls = sum(calls, testCalls(pool, todo, depth + 1));
+      todo.pop_back();
+    }
+  } else if (e.tag == codegen::kOp && e.value == codegen::kNot) {
+    std::vector<std::uint32_t> inner{lhs};
+    calls = sum(calls, testCalls(pool, inner, depth + 1));
+    calls = sum(calls, testCalls(pool, todo, depth + 1));
+  } else {
+    calls = sum(calls, testCalls(pool, todo, depth + 1));
+  }
+  todo.push_back(at);
+  return calls;
+}
+
 }  // namespace
 
 timing::Capacities agentCapacities(const codegen::AgentModel& model) {
@@ -81,13 +117,29 @@ timing::Capacities agentCapacities(const codegen::AgentModel& model) {
   // The most cells a stored argument list has: an argument takes one at least.
   std::uint64_t listCells = std::max<std::uint64_t>({model.eventCells, model.frameCells, termCells});
   for (const codegen::PredicateModel& predicate : model.predicates) listCells = std::max<std::uint64_t>(listCells, predicate.cells);
+  // A clause's head: its arguments' patterns one after another.
+  for (const codegen::ClauseModel& clause : model.clauses) {
+    std::uint64_t cells = 0;
+    for (std::uint32_t k = 0, at = clause.head.offset; k < clause.head.count && at < model.pool.size(); ++k) {
+      cells += model.pool[at].size;
+      at += model.pool[at].size;
+    }
+    listCells = std::max(listCells, cells);
+  }
   // The longest text printed at once: a name, a string, or a number (its
   // buffer in runtime/src/terms.c holds 32 characters).
   std::uint64_t text = 32;
   for (const auto* names : {&model.atoms, &model.strings}) {
     for (const std::string& name : *names) text = std::max<std::uint64_t>(text, name.size());
   }
-  return {{timing::BoundKind::Events, model.eventCapacity},
+  // Every expression aslc_rt_test can be given is an operator of the pool.
+  std::uint64_t tests = 1;
+  for (std::uint32_t at = 0; at < model.pool.size(); ++at) {
+    if (model.pool[at].tag != codegen::kOp) continue;
+    std::vector<std::uint32_t> todo{at};
+    tests = std::max(tests, testCalls(model.pool, todo, 0));
+  }
+  timing::Capacities capacities = {{timing::BoundKind::Events, model.eventCapacity},
           {timing::BoundKind::Intentions, model.intentionCapacity},
           {timing::BoundKind::Stack, model.stackCapacity},
           {timing::BoundKind::TermCells, termCells},
@@ -95,6 +147,15 @@ timing::Capacities agentCapacities(const codegen::AgentModel& model) {
           {timing::BoundKind::Trail, kTrailEntries},
           {timing::BoundKind::Arguments, listCells},
           {timing::BoundKind::Text, text}};
+  if (tests < kManyTestCalls) capacities[timing::BoundKind::TestCalls] = tests;
+  std::uint64_t beliefs = 1, groups = 1;
+  for (const codegen::PredicateModel& predicate : model.predicates) {
+    beliefs = std::max<std::uint64_t>(beliefs, predicate.capacity);
+    groups = std::max<std::uint64_t>(groups, predicate.groups);
+  }
+  capacities[timing::BoundKind::Beliefs] = beliefs;
+  capacities[timing::BoundKind::Groups] = groups;
+  return capacities;
 }
 
 std::map<std::string, std::uint64_t> declaredCosts(const codegen::AgentModel& model) {

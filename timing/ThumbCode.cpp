@@ -176,12 +176,22 @@ void classify(const Disassembler& d, const llvm::MCInst& inst, Instruction& out)
 
 // The number of cases of a switch whose table jump follows `before`: the
 // guard `cmp rI, #M` then `bhi` to the default (or `bls` past a branch to
-// it) gives M + 1; -1 if there is none just before.
-long guardedCases(const std::vector<Instruction>& code, std::size_t before) {
-  for (std::size_t j = before; j-- > 0 && j + 10 > before;) {
+// it) gives M + 1; -1 if there is none just before. With `index` (a
+// register number), the guard may stand further back, if it compares that
+// register and nothing between writes it.
+long guardedCases(const std::vector<Instruction>& code, std::size_t before, int index = -1) {
+  std::size_t window = index < 0 ? 10 : 32;
+  for (std::size_t j = before; j-- > 0 && j + window > before;) {
+    // Only the doubling of the index for a halfword table may write it.
+    std::string doubling = "lsls r" + std::to_string(index) + ", r" + std::to_string(index) + ", #1";
+    bool writes = index >= 0 && j + 1 < before && (code[j + 1].writtenRegisters & (1u << index));
+    if (writes && code[j + 1].text != doubling) return -1;
     const std::string& guard = code[j + 1].text;
     bool unsignedGuard = guard.rfind("bhi", 0) == 0 || guard.rfind("bls", 0) == 0;
-    if (code[j].opcode == "tCMPi8" && code[j + 1].opcode == "tBcc" && unsignedGuard) return printedOffset(code[j].text) + 1;
+    bool sameRegister = index < 0 || code[j].text.rfind("cmp r" + std::to_string(index) + ",", 0) == 0;
+    if (code[j].opcode == "tCMPi8" && code[j + 1].opcode == "tBcc" && unsignedGuard && sameRegister) {
+      return printedOffset(code[j].text) + 1;
+    }
   }
   return -1;
 }
@@ -202,7 +212,12 @@ void resolveJumpTable(std::vector<Instruction>& code, std::size_t k, llvm::Array
       (load.opcode != "tLDRBi" && !halfwords) || base.opcode != "tADDhirr" || base.text.find("pc") == std::string::npos) {
     return;
   }
-  long cases = guardedCases(code, k - 3);
+  // The index is the register `add rX, pc` adds the pc to.
+  int index = -1;
+  for (int r = 0; r < 8; ++r) {
+    if (base.writtenRegisters == (1u << r)) index = r;
+  }
+  long cases = guardedCases(code, k - 3, index);
   long offset = printedOffset(load.text);
   if (cases <= 0 || offset < 0) return;
   // add rX, pc reads the PC as its address + 4, not word-aligned (unlike adr).

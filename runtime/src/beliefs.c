@@ -1,6 +1,7 @@
 /* The belief base: per predicate a count and a fixed array of beliefs, newest
  * first (Jason adds at the front), and the events their changes raise. */
 #include "internal.h"
+#include "loop_bound.h"
 
 /* A predicate the agent can never hold has no storage at all. */
 static uint32_t held(const aslc_predicate *d) { return d->store ? d->store[0] : 0; }
@@ -17,7 +18,10 @@ static uint32_t *group_counts(const aslc_predicate *d) { return d->store + 1 + d
 void aslc_rt_belief_group(const aslc_program *p, uint32_t predicate, uint32_t group, uint32_t *from, uint32_t *to) {
   const aslc_predicate *d = &p->predicates[predicate];
   uint32_t end = held(d);
-  for (uint32_t g = d->groups; g > group; --g) end -= group_counts(d)[g - 1];
+  for (uint32_t g = d->groups; g > group; --g) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_GROUPS);
+    end -= group_counts(d)[g - 1];
+  }
   *to = end;
   *from = group == 0 ? 0 : end - group_counts(d)[group - 1];
 }
@@ -26,6 +30,7 @@ void aslc_rt_belief_group(const aslc_program *p, uint32_t predicate, uint32_t gr
 static void leave_group(const aslc_predicate *d, uint32_t index) {
   uint32_t start = d->store[0];
   for (uint32_t g = d->groups; g > 0; --g) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_GROUPS);
     start -= group_counts(d)[g - 1];
     if (index >= start) {
       group_counts(d)[g - 1]--;
@@ -36,6 +41,7 @@ static void leave_group(const aslc_predicate *d, uint32_t index) {
 
 static bool same_args(const aslc_predicate *d, const aslc_cell *a, const aslc_cell *b) {
   for (uint32_t k = 0, at = 0; k < d->arity; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_ARGUMENTS); /* each argument is a cell at least */
     if (!aslc_rt_equal(a + at, b + at)) return false;
     at += a[at].size;
   }
@@ -44,6 +50,7 @@ static bool same_args(const aslc_predicate *d, const aslc_cell *a, const aslc_ce
 
 static bool holds(const aslc_predicate *d, const aslc_cell *args) {
   for (uint32_t i = 0; i < held(d); ++i) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_BELIEFS);
     if (same_args(d, slot(d, i), args)) return true;
   }
   return false;
@@ -113,6 +120,7 @@ static bool match(const aslc_program *p, const aslc_predicate *d, const aslc_cel
   uint32_t mark = trail->count;
   if (solution > 0 && count <= d->arity) return false;
   for (uint32_t k = 0; k < count; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_ARGUMENTS);
     bool ok = k < d->arity ? aslc_rt_unify(p, args, value, vars, trail)
                            : aslc_rt_annotations_subset(p, args, aslc_rt_annotations_of(p, d, belief), vars, trail,
                                                         &solution);
@@ -180,6 +188,7 @@ uint32_t aslc_rt_remove_belief(const aslc_program *p, uint32_t predicate, const 
   aslc_trail trail;
   trail.count = 0;
   for (uint32_t i = 0; i < held(d); ++i) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_BELIEFS);
     if (!aslc_rt_belief_match(p, predicate, i, 0, args, count, vars, &trail)) continue;
     /* Annotated: what the formula names goes; the belief with its last source. */
     if (d->flags & ASLC_PREDICATE_ANNOTATED) return remove_annotations(p, d, i, args, vars, intention);
@@ -198,9 +207,13 @@ uint32_t aslc_rt_replace_belief(const aslc_program *p, uint32_t predicate, const
     aslc_cell any[ASLC_SCRATCH_CELLS];
     const aslc_cell *self = p->annotations->self;
     aslc_cell anon = {ASLC_ANON, 0, 1, 0};
-    for (uint32_t k = 0; k < d->arity; ++k) any[k] = anon;
+    for (uint32_t k = 0; k < d->arity; ++k) {
+      ASLC_LOOP_BOUND(ASLC_BOUND_ARGUMENTS);
+      any[k] = anon;
+    }
     __builtin_memcpy(any + d->arity, self, self->size * sizeof *self);
     for (uint32_t i = 0; i < held(d); ++i) {
+      ASLC_LOOP_BOUND(ASLC_BOUND_BELIEFS);
       if (!match(p, d, any, d->arity + 1u, slot(d, i), 0, vars, &trail)) continue;
       if (remove_annotations(p, d, i, any, vars, ASLC_NONE) == ASLC_STOP) return ASLC_STOP;
       break;
@@ -288,6 +301,7 @@ static uint32_t add_annotated(const aslc_program *p, const aslc_predicate *d, co
     return ASLC_STOP;
   }
   for (uint32_t i = 0; i < held(d); ++i) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_BELIEFS);
     aslc_cell *belief = slot(d, i);
     if (!same_args(d, belief, built)) continue;
     aslc_cell *list = annotations_in(d, belief);

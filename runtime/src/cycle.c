@@ -78,7 +78,10 @@ uint32_t aslc_rt_post_goal0(const aslc_program *p, uint32_t trigger, uint32_t ow
 uint32_t aslc_rt_frames_of(const aslc_program *p, uint32_t intention, uint32_t trigger) {
   aslc_intention *i = intention_at(p, intention);
   uint32_t held = 0;
-  for (uint32_t depth = 0; depth < i->depth; ++depth) held += p->plans[frame_at(p, i, depth)->plan].trigger == trigger;
+  for (uint32_t depth = 0; depth < i->depth; ++depth) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_STACK);
+    held += p->plans[frame_at(p, i, depth)->plan].trigger == trigger;
+  }
   return held;
 }
 

@@ -2,6 +2,7 @@
 #ifndef ASLC_INTERNAL_H
 #define ASLC_INTERNAL_H
 
+#include "loop_bound.h"
 #include "rt.h"
 
 /* Writes the ground form of pattern `t` (variables substituted, arithmetic
@@ -41,7 +42,10 @@ bool aslc_rt_relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars
 /* The cells after the first `count` terms from `t` (a belief's arguments:
  * its annotation list, when its predicate stores one). */
 static inline const aslc_cell *aslc_rt_skip(const aslc_cell *t, uint32_t count) {
-  for (uint32_t k = 0; k < count; ++k) t += t->size;
+  for (uint32_t k = 0; k < count; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_ARGUMENTS); /* each term is a cell at least */
+    t += t->size;
+  }
   return t;
 }
 

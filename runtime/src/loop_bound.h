@@ -22,6 +22,9 @@
 #define ASLC_BOUND_TRAIL 6      /* bindings on a trail: ASLC_TRAIL_MAX */
 #define ASLC_BOUND_ARGUMENTS 7  /* arguments of one list: the most cells any stored list has */
 #define ASLC_BOUND_TEXT 8       /* characters of one printed atom, string or number */
+#define ASLC_BOUND_TEST_CALLS 9 /* calls of terms.c's solve for one expression of the program (its `|` retried) */
+#define ASLC_BOUND_BELIEFS 10   /* beliefs one predicate holds: the largest capacity */
+#define ASLC_BOUND_GROUPS 11    /* the group counts of one predicate's store (rules) */
 #define ASLC_BOUND_RECURSION 0x100 /* added to the kind of a recursion's mark */
 #define ASLC_BOUND_CONSTANT 0x10000 /* a kind of this or more: the bound is kind - ASLC_BOUND_CONSTANT */
 

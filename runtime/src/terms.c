@@ -251,8 +251,10 @@ uint32_t aslc_rt_unify(const aslc_program *p, const aslc_cell *t, const aslc_cel
 bool aslc_rt_shares(const aslc_cell *args, uint32_t count, const aslc_cell *vars) {
   uint32_t cells = (uint32_t)(aslc_rt_skip(args, count) - args);
   for (uint32_t a = 0; a < cells; ++a) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_ARGUMENTS); /* the cells of a stored argument list */
     if (args[a].tag != ASLC_VAR || vars[args[a].value].tag != ASLC_FREE) continue;
     for (uint32_t b = a + 1; b < cells; ++b) {
+      ASLC_LOOP_BOUND(ASLC_BOUND_ARGUMENTS);
       if (args[b].tag == ASLC_VAR && args[b].value == args[a].value) return true;
     }
   }
@@ -302,7 +304,10 @@ uint32_t aslc_rt_arg_text(const aslc_program *p, const aslc_cell *pattern, const
 /* ------------------------------------------------------------- relations */
 
 static int compare_text(const char *a, const char *b) {
-  while (*a && *a == *b) ++a, ++b;
+  while (*a && *a == *b) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_TEXT); /* the program's atoms and strings */
+    ++a, ++b;
+  }
   return (unsigned char)*a - (unsigned char)*b;
 }
 
@@ -356,12 +361,14 @@ static __attribute__((noinline)) bool unify_single(const aslc_program *p, const 
 /* `a = b` where both sides may have unbound variables: structures match
  * argument by argument. */
 static bool unify_patterns(const aslc_program *p, const aslc_cell *a, const aslc_cell *b, aslc_cell *vars, aslc_trail *trail) {
+  ASLC_RECURSION_BOUND(ASLC_BOUND_TERM_CALLS); /* one call per cell of the patterns */
   if (a->tag == ASLC_ANON || b->tag == ASLC_ANON) return true;
   if (!is_structure(a)) return unify_single(p, a, b, vars, trail);
   if (!is_structure(b)) return unify_single(p, b, a, vars, trail);
   if (a->tag != b->tag || a->arity != b->arity || a->value != b->value) return false;
   const aslc_cell *x = a + 1, *y = b + 1;
   for (uint32_t k = 0; k < a->arity; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_TERM_CELLS); /* each argument is a cell at least */
     if (!unify_patterns(p, x, y, vars, trail)) return false;
     x += x->size;
     y += y->size;
@@ -412,6 +419,7 @@ typedef struct goals {
  * retries the other side of an earlier `|` ((X = 1 | X = 2) & X > 1 binds
  * 2). The recursion is as deep as the expression is nested. */
 static bool solve(const aslc_program *p, const goals *todo, aslc_cell *vars, aslc_trail *trail) {
+  ASLC_RECURSION_BOUND(ASLC_BOUND_TEST_CALLS);
   if (!todo) return true;
   const aslc_cell *e = todo->goal;
   if (e->tag != ASLC_OP) return false;

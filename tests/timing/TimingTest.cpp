@@ -222,13 +222,20 @@ bool caseLatency(const std::string& name, bool recursionMarks, std::string& erro
   return computeLatency(code, request, result, error);
 }
 
-// What has no bound is an error naming the functions: the solver of
-// context conditions calls itself with no recursion mark (yet).
+// What has no bound is an error naming the functions: the subset test of
+// annotation lists calls itself with no recursion mark (yet).
 TEST(Latency, RecursionWithoutABoundIsAnErrorNamingTheFunctions) {
   std::string error;
-  EXPECT_FALSE(caseLatency("08-constraint-bind", true, error));
+  EXPECT_FALSE(caseLatency("80-annotations", true, error));
   EXPECT_NE(error.find("recursion has no bound"), std::string::npos) << error;
-  EXPECT_NE(error.find("solve -> solve"), std::string::npos) << error;
+  EXPECT_NE(error.find("aslc_rt_annotations_subset -> aslc_rt_annotations_subset"), std::string::npos) << error;
+}
+
+// A condition's search (terms.c's solve) is bounded by its calls for the
+// program's expressions: with `|` each side retries the rest.
+TEST(Latency, ConditionSearchIsBoundedByItsExpressions) {
+  std::string error;
+  EXPECT_TRUE(caseLatency("08-constraint-bind", true, error)) << error;
 }
 
 // A recursion with a mark is bounded (the term printer of 01-print-int);
