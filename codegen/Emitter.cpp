@@ -341,7 +341,8 @@ class Emitter {
     b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), success, next);
     b_.SetInsertPoint(retry);
     b_.CreateCall(rtUndo_, {s.vars, s.trail, b_.CreateLoad(i32_, mark)});
-    if (way) {  // the same belief's next way
+    if (way) {  // the same belief's next way: as many as its subset search finds
+      b_.CreateCall(loopMark_, {u32(kLoopSubsetCallsMark)});
       b_.CreateStore(b_.CreateAdd(b_.CreateLoad(i32_, way), u32(1)), way);
       b_.CreateBr(match);
     } else {
@@ -349,7 +350,7 @@ class Emitter {
     }
     b_.SetInsertPoint(next);
     // Each round takes the next belief: at most the predicate's capacity.
-    if (!way) b_.CreateCall(loopMark_, {u32(kLoopConstantMark + m_.predicates[q.predicate].capacity)});
+    b_.CreateCall(loopMark_, {u32(kLoopConstantMark + m_.predicates[q.predicate].capacity)});
     b_.CreateStore(b_.CreateAdd(b_.CreateLoad(i32_, index), u32(1)), index);
     if (way) b_.CreateStore(u32(0), way);
     b_.CreateBr(test);

@@ -27,8 +27,11 @@ std::vector<std::string> entryPoints(const AgentModel& model);
 // this function with the mark's kind, which generate() turns into the mark
 // on rp2040 and drops elsewhere.
 inline constexpr const char* kLoopMarkFunction = "aslc.loop_mark";
-// The kind of a mark bounding a loop's rounds by the constant `rounds`.
+// The kind of a mark bounding a loop's rounds by the constant `rounds`
+// (added to it), and the kind of the annotation subset search's calls
+// (ASLC_BOUND_SUBSET_CALLS).
 inline constexpr std::uint32_t kLoopConstantMark = 0x10000;
+inline constexpr std::uint32_t kLoopSubsetCallsMark = 12;
 
 // The C names of an interface function: aslc_action_NAME, aslc_percept_NAME.
 std::string actionSymbol(const std::string& name);

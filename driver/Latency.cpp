@@ -155,6 +155,24 @@ timing::Capacities agentCapacities(const codegen::AgentModel& model) {
   }
   capacities[timing::BoundKind::Beliefs] = beliefs;
   capacities[timing::BoundKind::Groups] = groups;
+  // The annotation subset search (runtime/src/annotations.c) tries each of
+  // a list's elements (16 at most: two cells each in a term of 32) for each
+  // element of the pattern: 1 + 16 + ... + 16^w calls for w elements, w the
+  // longest list of the pool.
+  std::uint64_t longest = 0;
+  for (std::uint32_t at = 0; at < model.pool.size(); ++at) {
+    std::uint64_t elements = 0;
+    for (std::uint32_t c = at; c < model.pool.size() && model.pool[c].tag == codegen::kCons; ++elements) {
+      c = c + 1 + (c + 1 < model.pool.size() ? model.pool[c + 1].size : 0);
+    }
+    longest = std::max(longest, elements);
+  }
+  std::uint64_t subsetCalls = 0, power = 1;
+  for (std::uint64_t k = 0; k <= longest && subsetCalls < kManyTestCalls; ++k, power *= analysis::kMaxTermCells / 2) {
+    subsetCalls += power;
+    if (power >= kManyTestCalls) subsetCalls = kManyTestCalls;
+  }
+  if (subsetCalls < kManyTestCalls) capacities[timing::BoundKind::SubsetCalls] = subsetCalls;
   return capacities;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -201,7 +202,12 @@ long guardedCases(const std::vector<Instruction>& code, std::size_t before, int 
 // for halfword entries, the index doubled before), `lsls rX, rX, #1;
 // add pc, rX`, with the entries (halfword offsets from the add's PC)
 // after the add. Fills `jump.targets` if `code[k]` is such an add.
-void resolveJumpTable(std::vector<Instruction>& code, std::size_t k, llvm::ArrayRef<std::uint8_t> bytes) {
+// `dataEnd(offset)`: where the data (a literal pool or table, by the
+// mapping symbols) that holds `offset` ends: without a guard (the index's
+// range known to the compiler from a table of ranks, say) the table is
+// all of it.
+void resolveJumpTable(std::vector<Instruction>& code, std::size_t k, llvm::ArrayRef<std::uint8_t> bytes,
+                      const std::function<std::uint64_t(std::uint64_t)>& dataEnd) {
   Instruction& jump = code[k];
   if (jump.opcode != "tADDhirr" || k < 3) return;
   const Instruction& shift = code[k - 1];
@@ -219,10 +225,12 @@ void resolveJumpTable(std::vector<Instruction>& code, std::size_t k, llvm::Array
   }
   long cases = guardedCases(code, k - 3, index);
   long offset = printedOffset(load.text);
-  if (cases <= 0 || offset < 0) return;
+  if (offset < 0) return;
   // add rX, pc reads the PC as its address + 4, not word-aligned (unlike adr).
   std::uint64_t table = base.address + 4 + static_cast<std::uint64_t>(offset);
   std::uint64_t entry = halfwords ? 2 : 1;
+  if (cases <= 0) cases = static_cast<long>((dataEnd(table) - table) / entry);
+  if (cases <= 0) return;
   if (table + entry * static_cast<std::uint64_t>(cases) > bytes.size()) return;
   for (long c = 0; c < cases; ++c) {
     std::uint64_t at = table + entry * static_cast<std::uint64_t>(c);
@@ -435,6 +443,15 @@ bool decodeThumbObject(std::string_view objectBytes, ThumbCode& out, std::string
     }
     return data;
   };
+  // The end of the data that holds `offset` in a section: the next code
+  // mapping symbol after it (or the section's end, as `limit`).
+  auto dataEndIn = [&](unsigned section, std::uint64_t offset, std::uint64_t limit) {
+    if (!isData(section, offset)) return offset;
+    for (auto [at, kind] : mapping[section]) {
+      if (at > offset && !kind) return std::min(at, limit);
+    }
+    return limit;
+  };
   std::sort(out.functions.begin(), out.functions.end(),
             [](const Function& a, const Function& b) { return std::tie(a.section, a.address) < std::tie(b.section, b.address); });
   auto functionAt = [&](unsigned section, std::uint64_t address) -> const Function* {
@@ -454,6 +471,7 @@ bool decodeThumbObject(std::string_view objectBytes, ThumbCode& out, std::string
       return false;
     }
     llvm::ArrayRef<std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(contents->data()), contents->size());
+    auto dataEnd = [&](std::uint64_t offset) { return dataEndIn(f.section, offset, f.address + f.size); };
     for (std::uint64_t at = f.address; at < f.address + f.size;) {
       if (isData(f.section, at)) {  // a literal pool or jump table: 4-byte words
         at += 2;
@@ -495,7 +513,7 @@ bool decodeThumbObject(std::string_view objectBytes, ThumbCode& out, std::string
       at += size;
     }
     for (std::size_t k = 0; k < f.code.size(); ++k) {
-      if (f.code[k].flow == Instruction::Flow::IndirectJump) resolveJumpTable(f.code, k, bytes);
+      if (f.code[k].flow == Instruction::Flow::IndirectJump) resolveJumpTable(f.code, k, bytes, dataEnd);
       if (f.code[k].flow == Instruction::Flow::IndirectJump) resolveAddressTable(f.code, k, bytes, f.section, relocations);
     }
   }

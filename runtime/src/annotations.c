@@ -25,6 +25,7 @@ static int sign(int32_t c) { return (c > 0) - (c < 0); }
  * UTF-8 as for UTF-16 in the Basic Multilingual Plane); `na`, `nb` bytes. */
 static int compare_bytes(const char *a, uint32_t na, const char *b, uint32_t nb) {
   for (uint32_t k = 0; k < na && k < nb; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_TEXT); /* a name of the program */
     if (a[k] != b[k]) return sign((unsigned char)a[k] - (unsigned char)b[k]);
   }
   return na < nb ? -1 : na > nb;
@@ -32,13 +33,17 @@ static int compare_bytes(const char *a, uint32_t na, const char *b, uint32_t nb)
 
 static uint32_t text_length(const char *s) {
   uint32_t n = 0;
-  while (s[n]) ++n;
+  while (s[n]) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_TEXT);
+    ++n;
+  }
   return n;
 }
 
 /* Jason compares two strings by their printed forms, `"text"`. */
 static int compare_strings(const char *a, const char *b) {
   for (;; ++a, ++b) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_TEXT); /* ends at the shorter string's end */
     int ca = *a ? (unsigned char)*a : '"', cb = *b ? (unsigned char)*b : '"';
     if (ca != cb) return sign(ca - cb);
     if (!*a || !*b) return *a ? 1 : *b ? -1 : 0;
@@ -58,6 +63,7 @@ static literal_name split_name(const char *name) {
   uint32_t length = text_length(name);
   if (name[0] != '\'') {
     for (uint32_t k = 0; k + 1 < length; ++k) {
+      ASLC_LOOP_BOUND(ASLC_BOUND_TEXT);
       if (name[k] == ':' && name[k + 1] == ':') {
         n.ns = name;
         n.ns_length = k;
@@ -97,35 +103,39 @@ static float number(const aslc_cell *t) {
 }
 
 static int compare(const aslc_program *p, const aslc_cell *a, const aslc_cell *b) {
+  ASLC_RECURSION_BOUND(ASLC_BOUND_TERM_CALLS); /* one call per cell of `a` at most */
   int ra = rank(a), rb = rank(b);
   if (ra != rb) return ra < rb ? -1 : 1;
-  switch (ra) {
-    case 0: {
-      if (a->tag == ASLC_INT && b->tag == ASLC_INT) {
-        int32_t i = (int32_t)a->value, j = (int32_t)b->value;
-        return i < j ? -1 : i > j;
-      }
-      float x = number(a), y = number(b);
-      return x < y ? -1 : x > y;
+  /* An if chain, not a switch: a table indexed by the rank would be a jump
+   * the latency analysis cannot follow (no guard gives its cases). */
+  if (ra == 0) {
+    if (a->tag == ASLC_INT && b->tag == ASLC_INT) {
+      int32_t i = (int32_t)a->value, j = (int32_t)b->value;
+      return i < j ? -1 : i > j;
     }
-    case 1: return compare_strings(p->strings[a->value], p->strings[b->value]);
-    case 2:
-      for (; a->tag == ASLC_CONS && b->tag == ASLC_CONS; a = next_element(a), b = next_element(b)) {
-        int c = compare(p, a + 1, b + 1);
-        if (c) return c;
-      }
-      return a->tag == b->tag ? 0 : a->tag == ASLC_NIL ? -1 : 1;
-    default: {
-      literal_name x = split_name(p->atoms[a->value]), y = split_name(p->atoms[b->value]);
-      int c = compare_bytes(x.ns, x.ns_length, y.ns, y.ns_length);
-      if (!c) c = compare_bytes(x.functor, x.functor_length, y.functor, y.functor_length);
-      if (!c && x.negated != y.negated) c = x.negated ? 1 : -1;
-      const aslc_cell *u = a + 1, *v = b + 1;
-      for (uint32_t k = 0; !c && k < a->arity && k < b->arity; ++k, u += u->size, v += v->size) c = compare(p, u, v);
-      if (!c && a->arity != b->arity) c = a->arity < b->arity ? -1 : 1;
-      return c;
-    }
+    float x = number(a), y = number(b);
+    return x < y ? -1 : x > y;
   }
+  if (ra == 1) return compare_strings(p->strings[a->value], p->strings[b->value]);
+  if (ra == 2) {
+    for (; a->tag == ASLC_CONS && b->tag == ASLC_CONS; a = next_element(a), b = next_element(b)) {
+      ASLC_LOOP_BOUND(ASLC_BOUND_TERM_CELLS); /* a list cell each round */
+      int c = compare(p, a + 1, b + 1);
+      if (c) return c;
+    }
+    return a->tag == b->tag ? 0 : a->tag == ASLC_NIL ? -1 : 1;
+  }
+  literal_name x = split_name(p->atoms[a->value]), y = split_name(p->atoms[b->value]);
+  int c = compare_bytes(x.ns, x.ns_length, y.ns, y.ns_length);
+  if (!c) c = compare_bytes(x.functor, x.functor_length, y.functor, y.functor_length);
+  if (!c && x.negated != y.negated) c = x.negated ? 1 : -1;
+  const aslc_cell *u = a + 1, *v = b + 1;
+  for (uint32_t k = 0; !c && k < a->arity && k < b->arity; ++k, u += u->size, v += v->size) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_TERM_CELLS); /* each argument is a cell at least */
+    c = compare(p, u, v);
+  }
+  if (!c && a->arity != b->arity) c = a->arity < b->arity ? -1 : 1;
+  return c;
 }
 
 /* ------------------------------------------------------------- lists */
@@ -133,12 +143,16 @@ static int compare(const aslc_program *p, const aslc_cell *a, const aslc_cell *b
 /* The elements of `list` (at most MAX_ANNOTATIONS) into `out`; their count. */
 static uint32_t elements(const aslc_cell *list, const aslc_cell **out) {
   uint32_t n = 0;
-  for (; list->tag == ASLC_CONS && n < MAX_ANNOTATIONS; list = next_element(list)) out[n++] = list + 1;
+  for (; list->tag == ASLC_CONS && n < MAX_ANNOTATIONS; list = next_element(list)) {
+    ASLC_LOOP_CONSTANT(MAX_ANNOTATIONS);
+    out[n++] = list + 1;
+  }
   return n;
 }
 
 static bool contains(const aslc_cell *const *items, uint32_t n, const aslc_cell *t) {
   for (uint32_t k = 0; k < n; ++k) {
+    ASLC_LOOP_CONSTANT(2 * MAX_ANNOTATIONS); /* the most items a merge holds */
     if (aslc_rt_equal(items[k], t)) return true;
   }
   return false;
@@ -147,10 +161,14 @@ static bool contains(const aslc_cell *const *items, uint32_t n, const aslc_cell 
 /* Writes the list of `n` terms; its cells, or -1 if it needs more than `room`. */
 static int32_t write_list(const aslc_cell *const *items, uint32_t n, aslc_cell *out, uint32_t room) {
   uint32_t total = 1;
-  for (uint32_t k = 0; k < n; ++k) total += 1u + items[k]->size;
+  for (uint32_t k = 0; k < n; ++k) {
+    ASLC_LOOP_CONSTANT(2 * MAX_ANNOTATIONS);
+    total += 1u + items[k]->size;
+  }
   if (total > room) return -1;
   uint32_t at = 0;
   for (uint32_t k = 0; k < n; ++k) {
+    ASLC_LOOP_CONSTANT(2 * MAX_ANNOTATIONS);
     aslc_cell cons = {ASLC_CONS, 2, (uint16_t)(total - at), 0};
     out[at++] = cons;
     __builtin_memcpy(out + at, items[k], items[k]->size * sizeof *out);
@@ -167,6 +185,7 @@ static bool is_source(const aslc_program *p, const aslc_cell *t) {
 
 static bool has_source(const aslc_program *p, const aslc_cell *const *items, uint32_t n) {
   for (uint32_t k = 0; k < n; ++k) {
+    ASLC_LOOP_CONSTANT(2 * MAX_ANNOTATIONS);
     if (is_source(p, items[k])) return true;
   }
   return false;
@@ -176,6 +195,7 @@ static bool has_source(const aslc_program *p, const aslc_cell *const *items, uin
 
 bool aslc_rt_annotations_subset(const aslc_program *p, const aslc_cell *pattern, const aslc_cell *list, aslc_cell *vars,
                                 aslc_trail *trail, uint32_t *skip) {
+  ASLC_RECURSION_BOUND(ASLC_BOUND_SUBSET_CALLS);
   if (pattern->tag != ASLC_CONS) { /* [] : a solution */
     if (*skip == 0) return true;
     --*skip;
@@ -183,6 +203,7 @@ bool aslc_rt_annotations_subset(const aslc_program *p, const aslc_cell *pattern,
   }
   const aslc_cell *wanted = pattern + 1, *rest = next_element(pattern);
   for (const aslc_cell *c = list; c->tag == ASLC_CONS; c = next_element(c)) {
+    ASLC_LOOP_CONSTANT(MAX_ANNOTATIONS); /* a list at run time: two cells an element, a term ASLC_SCRATCH_CELLS */
     uint32_t mark = trail->count;
     if (aslc_rt_unify(p, wanted, c + 1, vars, trail) && aslc_rt_annotations_subset(p, rest, list, vars, trail, skip)) {
       return true;
@@ -199,11 +220,13 @@ int32_t aslc_rt_annotations_merge(const aslc_program *p, aslc_cell *list, uint32
   const aslc_cell *candidates[MAX_ANNOTATIONS];
   uint32_t m = elements(additions, candidates);
   for (uint32_t k = 0; k < m; ++k) {
+    ASLC_LOOP_CONSTANT(MAX_ANNOTATIONS);
     if (contains(items, n, candidates[k])) continue;
     fresh[new_count++] = candidates[k];
     /* Insertion sort: lists are short. */
     uint32_t at = n++;
     while (at > 0 && compare(p, items[at - 1], candidates[k]) > 0) {
+      ASLC_LOOP_CONSTANT(2 * MAX_ANNOTATIONS);
       items[at] = items[at - 1];
       --at;
     }
@@ -222,6 +245,7 @@ bool aslc_rt_annotations_remove(const aslc_program *p, aslc_cell *list, const as
   const aslc_cell *items[MAX_ANNOTATIONS], *gone[MAX_ANNOTATIONS], *kept[MAX_ANNOTATIONS] = {0};
   uint32_t n = elements(list, items), m = elements(removals, gone), k = 0;
   for (uint32_t i = 0; i < n; ++i) {
+    ASLC_LOOP_CONSTANT(MAX_ANNOTATIONS);
     if (!contains(gone, m, items[i])) kept[k++] = items[i];
   }
   aslc_cell rest[ASLC_SCRATCH_CELLS];

@@ -25,6 +25,7 @@
 #define ASLC_BOUND_TEST_CALLS 9 /* calls of terms.c's solve for one expression of the program (its `|` retried) */
 #define ASLC_BOUND_BELIEFS 10   /* beliefs one predicate holds: the largest capacity */
 #define ASLC_BOUND_GROUPS 11    /* the group counts of one predicate's store (rules) */
+#define ASLC_BOUND_SUBSET_CALLS 12 /* calls of the annotation subset search for one pattern of the program */
 #define ASLC_BOUND_RECURSION 0x100 /* added to the kind of a recursion's mark */
 #define ASLC_BOUND_CONSTANT 0x10000 /* a kind of this or more: the bound is kind - ASLC_BOUND_CONSTANT */
 

@@ -222,13 +222,15 @@ bool caseLatency(const std::string& name, bool recursionMarks, std::string& erro
   return computeLatency(code, request, result, error);
 }
 
-// What has no bound is an error naming the functions: the subset test of
-// annotation lists calls itself with no recursion mark (yet).
+// What has no bound is an error naming the functions: without the
+// recursion marks, the subset search of annotation lists calls itself with
+// no bound.
 TEST(Latency, RecursionWithoutABoundIsAnErrorNamingTheFunctions) {
   std::string error;
-  EXPECT_FALSE(caseLatency("80-annotations", true, error));
-  EXPECT_NE(error.find("recursion has no bound"), std::string::npos) << error;
-  EXPECT_NE(error.find("aslc_rt_annotations_subset -> aslc_rt_annotations_subset"), std::string::npos) << error;
+  EXPECT_TRUE(caseLatency("80-annotations", true, error)) << error;
+  EXPECT_FALSE(caseLatency("80-annotations", false, error));
+  EXPECT_NE(error.find("recursion has no bound: "), std::string::npos) << error;
+  EXPECT_NE(error.find(" -> "), std::string::npos) << error;
 }
 
 // A condition's search (terms.c's solve) is bounded by its calls for the

@@ -43,10 +43,10 @@ assert stack["bytes"] > 0 and stack["bytes"] == stack["recorded_bytes"], stack
 assert stack["path"][0] == "agent_step", stack
 ' || fail "the JSON lacks the cycles object or its keys"
 
-out=$("$aslc" analyze tests/conformance/80-annotations.asl --timing emulator 2>&1 >/dev/null)
+out=$("$aslc" analyze tests/conformance/43-rules-depth.asl --timing emulator 2>&1 >/dev/null)
 status=$?
-[[ $status == 1 && $out == *"error: no latency bound: recursion has no bound"*"aslc_rt_annotations_subset -> aslc_rt_annotations_subset"* ]] ||
-  fail "an unbounded agent is not an error naming its recursion (status $status): $out"
+[[ $status == 1 && $out == *"error: no latency bound: irreducible control flow in 'aslc_rt_rule_first'"* ]] ||
+  fail "an unbounded agent is not an error naming what has no bound (status $status): $out"
 # With a board the silicon latency is in the report by default; --timing
 # none and the host target leave it out; code with no bound is then a line
 # of the report (status 0), not an error.
@@ -56,14 +56,14 @@ text=$("$aslc" analyze "${agent[@]}" --timing none 2>/dev/null) || fail "analyze
 [[ $text != *latency* ]] || fail "--timing none still bounds the latency"
 text=$("$aslc" analyze "${agent[@]}" --target host 2>/dev/null) || fail "analyze --target host with a board failed"
 [[ $text != *latency* ]] || fail "the host target gets a latency"
-text=$("$aslc" analyze tests/conformance/80-annotations.asl --board pololu-3pi-2040 2>/dev/null)
+text=$("$aslc" analyze tests/conformance/43-rules-depth.asl --board pololu-3pi-2040 2>/dev/null)
 status=$?
-[[ $status == 0 && $text == *"latency: no bound: recursion has no bound"* ]] ||
+[[ $status == 0 && $text == *"latency: no bound: irreducible control flow"* ]] ||
   fail "an unbounded agent with a board is not a line of the report (status $status)"
-"$aslc" analyze tests/conformance/80-annotations.asl --board pololu-3pi-2040 --format json 2>/dev/null | python3 -c '
+"$aslc" analyze tests/conformance/43-rules-depth.asl --board pololu-3pi-2040 --format json 2>/dev/null | python3 -c '
 import json, sys
 report = json.load(sys.stdin)
-assert "cycles" not in report and "recursion has no bound" in report["latency_unbounded"], report
+assert "cycles" not in report and "irreducible control flow" in report["latency_unbounded"], report
 ' || fail "the JSON of an unbounded agent with a board lacks latency_unbounded"
 
 # Declared costs: an action's `[cycles(N)]` raises every phase that can call
