@@ -1014,12 +1014,19 @@ class Emitter {
         stringArray("atoms", m_.atoms), stringArray("strings", m_.strings),
         pool_, array("rules", ruleTy, rules), array("clauses", clauseTy, clauses), orNull(solver_),
         u32(m_.solver.cells), u32(m_.solver.nodes), u32(m_.solver.choices),
-        array("sites", siteTy, sites), u32(m_.sites.size()), annotations(), power(),
+        array("sites", siteTy, sites), u32(m_.sites.size()), annotations(), power(), u32(programFlags()),
     };
     std::vector<Type*> types;
     for (Constant* f : fields) types.push_back(f->getType());
     auto* programTy = StructType::create(c_, types, "aslc_program");
     program_ = constant("program", ConstantStruct::get(programTy, fields));
+  }
+
+  // rt.h's ASLC_PROGRAM_* facts.
+  std::uint32_t programFlags() const {
+    constexpr std::uint32_t kEmptyPlans = 1u << 0;
+    bool empty = std::any_of(m_.plans.begin(), m_.plans.end(), [](const PlanModel& p) { return p.steps.empty(); });
+    return empty ? kEmptyPlans : 0;
   }
 
   // aslc_rt_power where the program raises to a power, so that only such a

@@ -310,7 +310,7 @@ class Analyzer {
   // costing `bound` iterations plus the way out.
   bool collapse(const Function& f, const ControlFlow& flow, const Loop& loop, CostGraph& graph, std::string& error) {
     std::string at = "'" + f.name + "'+" + hex(f.code[flow.blocks[loop.header].first].address - f.address);
-    std::optional<std::uint64_t> bound = request_.loopBound ? request_.loopBound(f, flow, loop) : std::nullopt;
+    std::optional<LoopRounds> bound = request_.loopBound ? request_.loopBound(f, flow, loop) : std::nullopt;
     if (!bound) {
       error = "the loop at " + at + " has no bound";
       return false;
@@ -344,8 +344,27 @@ class Analyzer {
       error = "the loop at " + at + " never ends";
       return false;
     }
+    std::uint64_t round = static_cast<std::uint64_t>(std::max<std::int64_t>(iteration, 0));
+    std::uint64_t total = bound->backEdges * round + static_cast<std::uint64_t>(out);
+    if (bound->roundBlock && *bound->roundBlock != loop.header) {
+      // Leaving through the round block takes one of its runs: either the
+      // way out avoids it after every round, or one round fewer is taken.
+      std::size_t mark = *bound->roundBlock;
+      Longest avoiding = longestFrom(graph, loop.header, [&](std::size_t n) { return loop.body[n] && n != mark; });
+      std::int64_t outAvoiding = -1;
+      for (std::size_t n = 0; n < graph.nodes.size(); ++n) {
+        if (!loop.body[n] || n == mark || !graph.nodes[n].alive || avoiding.dist[n] < 0) continue;
+        if (graph.nodes[n].exits) outAvoiding = std::max(outAvoiding, avoiding.dist[n]);
+        for (auto [to, extra] : graph.nodes[n].successors) {
+          if (!loop.body[to]) outAvoiding = std::max(outAvoiding, avoiding.dist[n] + static_cast<std::int64_t>(extra));
+        }
+      }
+      std::uint64_t lastPasses = bound->backEdges == 0 ? 0 : (bound->backEdges - 1) * round + static_cast<std::uint64_t>(out);
+      std::uint64_t lastAvoids = outAvoiding < 0 ? 0 : bound->backEdges * round + static_cast<std::uint64_t>(outAvoiding);
+      total = std::max(lastPasses, lastAvoids);
+    }
     CostGraph::Node& header = graph.nodes[loop.header];
-    header.cost = *bound * static_cast<std::uint64_t>(std::max<std::int64_t>(iteration, 0)) + static_cast<std::uint64_t>(out);
+    header.cost = total;
     header.successors = exits;
     header.exits = returns;
     header.calls = std::move(calls);

@@ -20,8 +20,15 @@
 
 namespace aslc::timing {
 
-// How often a loop's back edges can be taken per entry into it, if known.
-using LoopBound = std::function<std::optional<std::uint64_t>(const Function&, const ControlFlow&, const Loop&)>;
+// How often a loop's back edges can be taken per entry into it. With
+// `roundBlock`, a block every back edge's round passes (it dominates the
+// latches) that runs at most `backEdges` times: a last round that passes it
+// and leaves is one of those, so it leaves one back edge fewer.
+struct LoopRounds {
+  std::uint64_t backEdges = 0;
+  std::optional<std::size_t> roundBlock;
+};
+using LoopBound = std::function<std::optional<LoopRounds>(const Function&, const ControlFlow&, const Loop&)>;
 // For a function that calls itself: how many calls of it one call from
 // elsewhere makes in all, if known.
 using RecursionBound = std::function<std::optional<std::uint64_t>(const Function&)>;

@@ -5,21 +5,23 @@
 namespace aslc::timing {
 
 LoopBound markedLoopBound(const ThumbCode& code, Capacities capacities) {
-  return [&code, capacities](const Function& f, const ControlFlow& flow, const Loop& loop) -> std::optional<std::uint64_t> {
-    std::optional<std::uint64_t> bound, byRecursion;
+  return [&code, capacities](const Function& f, const ControlFlow& flow, const Loop& loop) -> std::optional<LoopRounds> {
+    std::optional<LoopRounds> bound, byRecursion;
     auto inInnerLoop = [&](std::size_t b) {
       for (const Loop& inner : flow.loops) {
         if (inner.size < loop.size && inner.body[b]) return true;
       }
       return false;
     };
-    auto onEveryRound = [&](std::size_t mark) {
+    // Whether the mark's block dominates every latch (every round that
+    // goes back passes it), and every block the loop is left from too.
+    auto dominatesAll = [&](std::size_t mark, bool exitsToo) {
       for (std::size_t b = 0; b < flow.blocks.size(); ++b) {
         if (!loop.body[b]) continue;
         bool leaves = flow.blocks[b].exits;
         for (const Edge& e : flow.blocks[b].successors) leaves = leaves || !loop.body[e.to];
         bool latch = std::find(loop.latches.begin(), loop.latches.end(), b) != loop.latches.end();
-        if ((leaves || latch) && !flow.dominates(mark, b)) return false;
+        if (((leaves && exitsToo) || latch) && !flow.dominates(mark, b)) return false;
       }
       return true;
     };
@@ -41,12 +43,19 @@ LoopBound markedLoopBound(const ThumbCode& code, Capacities capacities) {
         // The mark runs at most `rounds` times, so the back edges are taken
         // as often at most; once fewer when every round passes the mark
         // before it goes back or leaves (the mark's block dominates every
-        // latch and every way out). A recursion's mark bounds a loop only
-        // where no loop mark does: the loop a call of itself at the end
-        // became (each round is a call).
-        if (*rounds > 0 && onEveryRound(b)) --*rounds;
+        // latch and every way out). Where it dominates the latches only, a
+        // last round that passes it leaves one back edge fewer: the
+        // analysis takes the worse of the two ways to leave. A recursion's
+        // mark bounds a loop only where no loop mark does: the loop a call
+        // of itself at the end became (each round is a call).
+        LoopRounds r{*rounds, std::nullopt};
+        if (*rounds > 0 && dominatesAll(b, true)) {
+          --r.backEdges;
+        } else if (dominatesAll(b, false)) {
+          r.roundBlock = b;
+        }
         auto& chosen = recursion ? byRecursion : bound;
-        chosen = chosen ? std::min(*chosen, *rounds) : *rounds;
+        if (!chosen || r.backEdges < chosen->backEdges) chosen = r;
       }
     }
     return bound ? bound : byRecursion;

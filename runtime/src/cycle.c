@@ -230,7 +230,7 @@ static void event_step(const aslc_program *p) {
     s->event_count--;
     if (stopped(p)) return;
     if (plan >= 0) {
-      bool empty = p->plans[plan].length == 0;
+      bool empty = (p->flags & ASLC_PROGRAM_EMPTY_PLANS) && p->plans[plan].length == 0;
       if (empty && owner == ASLC_NONE) return; /* a new intention that would end at once: none starts */
       uint32_t index = owner != ASLC_NONE ? owner : new_intention(p);
       if (index == ASLC_NONE) return;

@@ -231,6 +231,13 @@ struct aslc_program {
   /* x ** y (math.c, aslc_rt_power): only a program that raises to a power
    * links it, and with it the soft-float double routines it computes in. */
   float (*power)(float x, float y);
+  /* Facts about the whole program (ASLC_PROGRAM_*): the code a program
+   * cannot reach folds away, and the latency bound leaves it out. */
+  uint32_t flags;
+};
+
+enum aslc_program_flags {
+  ASLC_PROGRAM_EMPTY_PLANS = 1u << 0 /* some plan has no formula */
 };
 
 /* Java's Math.pow for 32-bit values, computed in doubles and rounded once

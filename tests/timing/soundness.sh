@@ -4,7 +4,8 @@
 # (aslc run --target rp2040 --stats: `cycles`) is at most the bound
 # `aslc analyze --timing emulator` computes (`cycles.KEY.cycles`), and the
 # silicon bound is at least the emulator's. Prints the ratio bound /
-# observed per phase (the tightness). The same for the stack of one
+# observed per phase (the tightness), which for the maze agent must be at
+# most 1.5. The same for the stack of one
 # reasoning cycle (`cycles.stack.bytes`), whose bound must also be the same
 # from the decoded prologues and from LLVM's frame records.
 #   maze:        the maze agent on every example maze
@@ -20,18 +21,20 @@ trap 'rm -rf "$tmp"' EXIT
 cd "$root"
 failed=0
 
-# compare NAME BOUNDS_PREFIX STATS: observed <= emulator bound <= silicon bound.
+# compare NAME BOUNDS_PREFIX STATS [TIGHTNESS]: observed <= emulator bound
+# <= silicon bound, and with TIGHTNESS the emulator bound at most that
+# many times the observed figure.
 compare() {
-  python3 - "$2.emulator.json" "$2.silicon.json" "$3" "$1" <<'PY' || failed=1
+  python3 - "$2.emulator.json" "$2.silicon.json" "$3" "$1" "${4:-0}" <<'PY' || failed=1
 import json, sys
 emulator, silicon, stats = (json.load(open(p)) for p in sys.argv[1:4])
-name, ok = sys.argv[4], True
+name, ok, tightness = sys.argv[4], True, float(sys.argv[5])
 observed = stats.get("cycles", {})
 for key in ("belief_update", "plan_selection", "intention_step"):
     bound, high, seen = emulator["cycles"][key]["cycles"], silicon["cycles"][key]["cycles"], observed.get(key)
     if seen is None:
         print(f"FAIL {name} {key}: no observed cycles in the stats"); ok = False; continue
-    verdict = "ok" if seen <= bound <= high else "FAIL"
+    verdict = "ok" if seen <= bound <= high and (not tightness or bound <= tightness * seen) else "FAIL"
     ok &= verdict == "ok"
     print(f"{verdict} {name} {key}: observed {seen:.0f} <= bound {bound:.0f} (ratio {bound / max(seen, 1):.2f}); silicon {high:.0f}")
 # The stack: observed <= bound, and the bound is the same from the decoded
@@ -67,7 +70,9 @@ if [[ $suite == maze ]]; then
       # A maze the robot does not solve still measures its phases.
       grep -q "aslc run: maze" "$tmp/$name.err" || { echo "FAIL $name: the run failed"; cat "$tmp/$name.err"; failed=1; continue; }
     fi
-    compare "$name" "$tmp/maze" "$tmp/$name.json"
+    # The issue's target for the maze agent: each bound within 1.5 times
+    # the most observed.
+    compare "$name" "$tmp/maze" "$tmp/$name.json" 1.5
   done
 else
   bounded="01-print-int 02-print-atom-string 03-print-list 04-print-structure 05-print-concat 06-arith-int

@@ -13,6 +13,8 @@
 // agent must share with Jason) or from derivations written next to them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -310,6 +312,9 @@ class Runtime : public ::testing::Test {
     prog.predicates = predicates.data();
     prog.triggers = triggers.data();
     prog.plans = plans.data();
+    // As code generation sets it (codegen/Emitter.cpp, programFlags).
+    bool emptyPlans = std::any_of(plans.begin(), plans.end(), [](const aslc_plan& plan) { return plan.length == 0; });
+    prog.flags = emptyPlans ? uint32_t{ASLC_PROGRAM_EMPTY_PLANS} : 0u;
     prog.initial_beliefs = initialBeliefs.data();
     prog.initial_goals = initialGoals.data();
     prog.atoms = kAtoms;
