@@ -8,9 +8,11 @@ using namespace ast;
 
 namespace {
 
+// A positive integer; one past 32 bits is malformed too (and the lexer has
+// reported it).
 std::optional<std::uint32_t> positiveInteger(const Term& t) {
   const auto* n = t.as<Number>();
-  if (!n || !n->isInteger || n->value < 1) return std::nullopt;
+  if (!n || !n->isInteger || n->value < 1 || n->value > 2147483647.0) return std::nullopt;
   return static_cast<std::uint32_t>(n->value);
 }
 

@@ -638,13 +638,16 @@ std::optional<InterfaceDecl> AstBuilder::interfaceDecl(P::InterfaceDeclContext* 
   decl.nameRange = range(s->functor());
   auto args = s->terms() ? s->terms()->term() : std::vector<P::TermContext*>{};
 
-  // `budget name(N)` and `[capacity(N)]` take a positive integer.
+  // `budget name(N)`, `[capacity(N)]` and `[cycles(N)]` take a positive
+  // integer.
   auto positive = [&](const Term& t) -> std::optional<std::uint32_t> {
     const auto* n = t.as<Number>();
     if (!n || !n->isInteger || n->value < 1) {
       diags_.report(DiagId::InvalidInterfaceDecl, t.range, {"expected a positive integer"});
       return std::nullopt;
     }
+    // Past 32 bits the lexer has reported the number (number-out-of-range).
+    if (n->value > 2147483647.0) return std::nullopt;
     return static_cast<std::uint32_t>(n->value);
   };
   if (decl.kind == InterfaceDecl::Kind::Budget) {

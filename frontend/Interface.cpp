@@ -31,8 +31,9 @@ const InterfaceDecl* Interface::add(InterfaceDecl decl) {
   return nullptr;
 }
 
-const InterfaceDecl* Interface::find(InterfaceDecl::Kind kind, std::string_view name, std::size_t arity) const {
-  auto it = index_.find(Key{kind, std::string(name), arity, std::string()});
+const InterfaceDecl* Interface::find(InterfaceDecl::Kind kind, std::string_view name, std::size_t arity,
+                                     std::string_view phase) const {
+  auto it = index_.find(Key{kind, std::string(name), arity, std::string(phase)});
   return it == index_.end() ? nullptr : &decls_[it->second];
 }
 

@@ -46,8 +46,10 @@ class Interface {
   // Adds a declaration, unless one of the same kind, name and arity (and
   // budget phase) exists: then returns that one and adds nothing.
   const InterfaceDecl* add(InterfaceDecl decl);
-  // The declaration of `name` with `arity` parameters, or null.
-  const InterfaceDecl* find(InterfaceDecl::Kind kind, std::string_view name, std::size_t arity) const;
+  // The declaration of `name` with `arity` parameters (a cycle budget: of
+  // `phase`), or null.
+  const InterfaceDecl* find(InterfaceDecl::Kind kind, std::string_view name, std::size_t arity,
+                            std::string_view phase = {}) const;
 
  private:
   using Key = std::tuple<InterfaceDecl::Kind, std::string, std::size_t, std::string>;

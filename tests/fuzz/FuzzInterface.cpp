@@ -18,9 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Interface interface;
   parseInterface(file, sources, diags, interface);
   for (const InterfaceDecl& decl : interface.decls()) {
-    // Every declaration is found again under its kind, name and arity, and
-    // its ranges lie in the file.
-    if (interface.find(decl.kind, decl.name, decl.params.size()) == nullptr) __builtin_trap();
+    // Every declaration is found again under its kind, name and arity (and
+    // a cycle budget's phase), and its ranges lie in the file.
+    if (interface.find(decl.kind, decl.name, decl.params.size(), decl.phase) == nullptr) __builtin_trap();
     for (const SourceRange& range : {decl.range, decl.nameRange}) {
       if (!range.valid()) continue;
       if (range.begin > range.end || range.end > size) __builtin_trap();

@@ -140,35 +140,28 @@ TEST(CycleTables, EmulatorTableMatchesRp2040js) {
 }
 
 // Every instruction of every test agent's object has a row in both tables.
-// The decoded objects of the maze agent, the conformance programs and the
-// bounds tests (those that compile), made once for the tests below.
-const std::vector<std::pair<std::string, ThumbCode>>& testAgentCode() {
-  static const std::vector<std::pair<std::string, ThumbCode>> decoded = [] {
-    std::vector<std::pair<std::string, std::vector<std::string>>> agents;
-    std::string root = ASLC_TEST_ROOT;
-    agents.push_back({root + "/examples/maze/maze.asl", {root + "/targets/pololu-3pi-2040/pololu-3pi-2040.asi"}});
-    for (const char* folder : {"/tests/conformance", "/tests/bounds"}) {
-      for (const auto& entry : fs::directory_iterator(root + folder)) {
-        if (entry.path().extension() == ".asl") agents.push_back({entry.path().string(), {}});
-      }
+// The objects of the maze agent, the conformance programs and the bounds
+// tests (those that compile), decoded: every instruction has a row in both
+// cycle tables, and every function's frame decoded from its prologue is
+// the frame LLVM recorded for it (.stack_sizes), the stack bound's two
+// ways. One test for both: compiling the agents is most of its time.
+TEST(TestAgents, EveryInstructionHasARowAndEveryFrameIsLlvmsRecord) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> agents;
+  std::string root = ASLC_TEST_ROOT;
+  agents.push_back({root + "/examples/maze/maze.asl", {root + "/targets/pololu-3pi-2040/pololu-3pi-2040.asi"}});
+  for (const char* folder : {"/tests/conformance", "/tests/bounds"}) {
+    for (const auto& entry : fs::directory_iterator(root + folder)) {
+      if (entry.path().extension() == ".asl") agents.push_back({entry.path().string(), {}});
     }
-    std::vector<std::pair<std::string, ThumbCode>> out;
-    for (const auto& [path, interfaces] : agents) {
-      std::string object, error;
-      if (!compileAgent(path, interfaces, object)) continue;  // some bounds tests are errors on purpose
-      ThumbCode code;
-      if (!decodeThumbObject(object, code, error)) ADD_FAILURE() << path << ": " << error;
-      out.push_back({path, std::move(code)});
-    }
-    return out;
-  }();
-  return decoded;
-}
-
-TEST(CycleTables, EveryInstructionOfTheTestAgentsHasARow) {
-  std::size_t instructions = 0;
+  }
+  std::size_t compiled = 0, instructions = 0, functions = 0, withFrame = 0;
   std::set<std::string> missing;
-  for (const auto& [path, code] : testAgentCode()) {
+  for (const auto& [path, interfaces] : agents) {
+    std::string object, error;
+    if (!compileAgent(path, interfaces, object)) continue;  // some bounds tests are errors on purpose
+    ++compiled;
+    ThumbCode code;
+    ASSERT_TRUE(decodeThumbObject(object, code, error)) << path << ": " << error;
     for (const Function& f : code.functions) {
       for (const Instruction& i : f.code) {
         ++instructions;
@@ -176,22 +169,8 @@ TEST(CycleTables, EveryInstructionOfTheTestAgentsHasARow) {
           if (!findRow(model, i.opcode)) missing.insert(i.opcode + " (" + i.text + ") in " + path);
         }
       }
-    }
-  }
-  EXPECT_GT(testAgentCode().size(), 50u);
-  EXPECT_GT(instructions, 10000u);
-  for (const std::string& m : missing) ADD_FAILURE() << "no cycle row for " << m;
-}
-
-// Every function's frame decoded from its pushes and sp subtractions is
-// the frame LLVM recorded for it (.stack_sizes): the stack bound's two ways.
-TEST(StackDepth, DecodedFramesAreLlvmsRecords) {
-  std::size_t functions = 0, withFrame = 0;
-  for (const auto& [path, code] : testAgentCode()) {
-    for (const Function& f : code.functions) {
       ++functions;
       std::uint64_t decoded = 0;
-      std::string error;
       ASSERT_TRUE(decodedFrameBytes(f, decoded, error)) << path << ": " << error;
       auto recorded = code.recordedFrames.find(f.name);
       ASSERT_NE(recorded, code.recordedFrames.end()) << path << ": no record for " << f.name;
@@ -199,6 +178,9 @@ TEST(StackDepth, DecodedFramesAreLlvmsRecords) {
       if (decoded > 0) ++withFrame;
     }
   }
+  EXPECT_GT(compiled, 50u);
+  EXPECT_GT(instructions, 10000u);
+  for (const std::string& m : missing) ADD_FAILURE() << "no cycle row for " << m;
   EXPECT_GT(functions, 1000u);
   EXPECT_GT(withFrame, functions / 2);  // most functions push something
 }
