@@ -225,8 +225,9 @@ std::optional<timing::LatencyResult> boundLatency(const Frontend& front, std::op
     if (!latency && asked) diags.report(DiagId::AnalysisLimit, {}, {"no latency bound: " + error});
     if (!latency) unbounded = error;
   }
-  // Budgets are silicon cycles, whichever model the table shows.
-  if (latency || !model) checkCycleBudgets(*front.bounds, *agent, codegen::OptLevel::Os, diags);
+  // Budgets are silicon cycles, whichever model the table shows; code with
+  // no bound cannot meet one (an error, unless it was reported just now).
+  if (latency || !model || !asked) checkCycleBudgets(*front.bounds, *agent, codegen::OptLevel::Os, diags);
   return latency;
 }
 

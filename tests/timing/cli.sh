@@ -66,6 +66,16 @@ report = json.load(sys.stdin)
 assert "cycles" not in report and "irreducible control flow" in report["latency_unbounded"], report
 ' || fail "the JSON of an unbounded agent with a board lacks latency_unbounded"
 
+# A cycle budget cannot be met by code with no bound: an error even where
+# the unbounded latency alone is a line of the report.
+tmp_budget=$(mktemp -d)
+{ echo '{ budget(cycles(plan_selection), 100000) }'; cat tests/conformance/43-rules-depth.asl; } >"$tmp_budget/a.asl"
+out=$("$aslc" analyze "$tmp_budget/a.asl" --board pololu-3pi-2040 2>&1 >/dev/null)
+status=$?
+rm -rf "$tmp_budget"
+[[ $status == 1 && $out == *"error: no latency bound to check the cycle budgets against"* ]] ||
+  fail "a cycle budget on code with no bound is not an error (status $status): $out"
+
 # Declared costs: an action's `[cycles(N)]` raises every phase that can call
 # it once (the agent below acts once per step) to more than N and at most N
 # over its bound without (its worst path may go elsewhere then), and the
