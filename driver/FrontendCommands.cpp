@@ -227,7 +227,10 @@ std::optional<timing::LatencyResult> boundLatency(const Frontend& front, std::op
   }
   // Budgets are silicon cycles, whichever model the table shows; code with
   // no bound cannot meet one (an error, unless it was reported just now).
-  if (latency || !model || !asked) checkCycleBudgets(*front.bounds, *agent, codegen::OptLevel::Os, diags);
+  if (latency || !model || !asked) {
+    bool silicon = latency && latency->model == timing::TimingModel::Silicon;
+    checkCycleBudgets(*front.bounds, *agent, codegen::OptLevel::Os, diags, silicon ? &*latency : nullptr);
+  }
   return latency;
 }
 

@@ -74,15 +74,16 @@ Json pathJson(const std::vector<timing::PathCall>& path) {
 // The most calls runtime/src/terms.c's solve makes proving the goals
 // `todo` (pool offsets, the first goal first): one per goal it meets and
 // one at the end, the rest of the list proved again after each side of a
-// `|` and after a `not`. Saturates at `kMany`.
-constexpr std::uint64_t kManyTestCalls = std::uint64_t{1} << 32;
+// `|` and after a `not`. Saturates at kManyCalls.
+constexpr std::uint64_t kManyCalls = std::uint64_t{1} << 32;
 std::uint64_t testCalls(const std::vector<codegen::Cell>& pool, std::vector<std::uint32_t>& todo, unsigned depth) {
   if (todo.empty()) return 1;
-  if (depth > 256) return kManyTestCalls;  // deeper than any expression the checks accept
+  if (depth > 256) return kManyCalls;  // deeper than any expression the checks accept
   std::uint32_t at = todo.back();
   const codegen::Cell& e = pool[at];
-  auto sum = [](std::uint64_t a, std::uint64_t b) { return std::min(kManyTestCalls, a + b); };
-  std::uint32_t lhs = at + 1, rhs = at + 1 + pool[at + 1].size;
+  auto sum = [](std::uint64_t a, std::uint64_t b) { return std::min(kManyCalls, a + b); };
+  // The operands of and, or, not (true and false have none).
+  std::uint32_t lhs = at + 1, rhs = e.arity == 2 ? at + 1 + pool[at + 1].size : lhs;
   todo.pop_back();
   std::uint64_t calls = 1;
   if (e.tag == codegen::kOp && e.value == codegen::kAnd) {
@@ -147,7 +148,7 @@ timing::Capacities agentCapacities(const codegen::AgentModel& model) {
           {timing::BoundKind::Trail, kTrailEntries},
           {timing::BoundKind::Arguments, listCells},
           {timing::BoundKind::Text, text}};
-  if (tests < kManyTestCalls) capacities[timing::BoundKind::TestCalls] = tests;
+  if (tests < kManyCalls) capacities[timing::BoundKind::TestCalls] = tests;
   std::uint64_t beliefs = 1, groups = 1;
   for (const codegen::PredicateModel& predicate : model.predicates) {
     beliefs = std::max<std::uint64_t>(beliefs, predicate.capacity);
@@ -168,11 +169,11 @@ timing::Capacities agentCapacities(const codegen::AgentModel& model) {
     longest = std::max(longest, elements);
   }
   std::uint64_t subsetCalls = 0, power = 1;
-  for (std::uint64_t k = 0; k <= longest && subsetCalls < kManyTestCalls; ++k, power *= analysis::kMaxTermCells / 2) {
+  for (std::uint64_t k = 0; k <= longest && subsetCalls < kManyCalls; ++k, power *= analysis::kMaxTermCells / 2) {
     subsetCalls += power;
-    if (power >= kManyTestCalls) subsetCalls = kManyTestCalls;
+    if (power >= kManyCalls) subsetCalls = kManyCalls;
   }
-  if (subsetCalls < kManyTestCalls) capacities[timing::BoundKind::SubsetCalls] = subsetCalls;
+  if (subsetCalls < kManyCalls) capacities[timing::BoundKind::SubsetCalls] = subsetCalls;
   return capacities;
 }
 
@@ -191,11 +192,6 @@ std::optional<timing::LatencyResult> agentLatency(const codegen::AgentModel& mod
                                                   codegen::OptLevel opt, std::string& error) {
   std::string bytes;
   if (!generateCode(model, analysis::Target::Rp2040, opt, codegen::OutputKind::Object, bytes, error)) return std::nullopt;
-  return objectLatency(model, bytes, timingModel, error);
-}
-
-std::optional<timing::LatencyResult> objectLatency(const codegen::AgentModel& model, const std::string& bytes,
-                                                   timing::TimingModel timingModel, std::string& error) {
   timing::ThumbCode code;
   if (!timing::decodeThumbObject(bytes, code, error)) return std::nullopt;
   timing::LatencyRequest request;
@@ -222,10 +218,11 @@ std::optional<timing::LatencyResult> objectLatency(const codegen::AgentModel& mo
 }
 
 bool checkCycleBudgets(const analysis::Bounds& bounds, const codegen::AgentModel& model, codegen::OptLevel opt,
-                       DiagnosticEngine& diags) {
+                       DiagnosticEngine& diags, const timing::LatencyResult* silicon) {
   if (bounds.cycleBudgets.empty()) return true;
   std::string error;
-  auto latency = agentLatency(model, timing::TimingModel::Silicon, opt, error);
+  auto latency = silicon ? std::optional<timing::LatencyResult>(*silicon)
+                         : agentLatency(model, timing::TimingModel::Silicon, opt, error);
   if (!latency) {
     const analysis::Declared& first = bounds.cycleBudgets.begin()->second;
     diags.report(DiagId::AnalysisLimit, first.range, {"no latency bound to check the cycle budgets against: " + error});

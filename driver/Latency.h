@@ -22,9 +22,6 @@ namespace aslc::driver {
 // `error` set, if some code has no bound.
 std::optional<timing::LatencyResult> agentLatency(const codegen::AgentModel& model, timing::TimingModel timing,
                                                   codegen::OptLevel opt, std::string& error);
-// The same for the agent's rp2040 object, already built.
-std::optional<timing::LatencyResult> objectLatency(const codegen::AgentModel& model, const std::string& object,
-                                                   timing::TimingModel timing, std::string& error);
 
 // What the loop-bound marks name, for this agent (runtime/src/loop_bound.h).
 timing::Capacities agentCapacities(const codegen::AgentModel& model);
@@ -33,9 +30,10 @@ timing::Capacities agentCapacities(const codegen::AgentModel& model);
 // checked against the silicon latency of its rp2040 object at `opt`: a
 // budget-exceeded error for each phase over its budget, its worst path in a
 // note. False if one is exceeded or the code has no latency bound; true,
-// with nothing built, if the agent declares none.
+// with nothing built, if the agent declares none. `silicon`: that latency,
+// if the caller has it already.
 bool checkCycleBudgets(const analysis::Bounds& bounds, const codegen::AgentModel& model, codegen::OptLevel opt,
-                       DiagnosticEngine& diags);
+                       DiagnosticEngine& diags, const timing::LatencyResult* silicon = nullptr);
 
 // The object's calls outside it with a declared worst case (the
 // interface's `[cycles(N)]`), by symbol: their bodies count in the bound and

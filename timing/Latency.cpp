@@ -105,6 +105,22 @@ Longest longestFrom(const CostGraph& g, std::size_t start, const std::function<b
   return l;
 }
 
+// The longest way out of a loop from its header, over the nodes `l` reached
+// (the loop's, as `l` was computed): its length and the node it leaves
+// from, through a return or an edge out of the loop; -1 if there is none.
+std::pair<std::int64_t, std::size_t> longestWayOut(const CostGraph& g, const Loop& loop, const Longest& l) {
+  std::pair<std::int64_t, std::size_t> out{-1, loop.header};
+  for (std::size_t n = 0; n < g.nodes.size(); ++n) {
+    if (!loop.body[n] || !g.nodes[n].alive || l.dist[n] < 0) continue;
+    if (g.nodes[n].exits && l.dist[n] > out.first) out = {l.dist[n], n};
+    for (auto [to, extra] : g.nodes[n].successors) {
+      std::int64_t d = l.dist[n] + static_cast<std::int64_t>(extra);
+      if (!loop.body[to] && d > out.first) out = {d, n};
+    }
+  }
+  return out;
+}
+
 class Analyzer {
  public:
   Analyzer(const ThumbCode& code, const LatencyRequest& request) : code_(code), request_(request) {}
@@ -317,26 +333,23 @@ class Analyzer {
     }
     auto inside = [&](std::size_t n) { return loop.body[n]; };
     Longest l = longestFrom(graph, loop.header, inside);
-    std::int64_t iteration = -1, out = -1;
-    std::size_t roundEnd = loop.header, outEnd = loop.header;  // where the worst round and way out leave
+    std::int64_t iteration = -1;
+    std::size_t roundEnd = loop.header;  // where the worst round goes back
     std::vector<std::pair<std::size_t, std::uint64_t>> exits;
     bool returns = false;
     for (std::size_t n = 0; n < graph.nodes.size(); ++n) {
       if (!loop.body[n] || !graph.nodes[n].alive || l.dist[n] < 0) continue;
-      if (graph.nodes[n].exits) {
-        returns = true;
-        if (l.dist[n] > out) out = l.dist[n], outEnd = n;
-      }
+      returns = returns || graph.nodes[n].exits;
       for (auto [to, extra] : graph.nodes[n].successors) {
         std::int64_t d = l.dist[n] + static_cast<std::int64_t>(extra);
         if (to == loop.header) {
           if (d > iteration) iteration = d, roundEnd = n;
         } else if (!loop.body[to]) {
-          if (d > out) out = d, outEnd = n;
           exits.push_back({to, 0});
         }
       }
     }
+    auto [out, outEnd] = longestWayOut(graph, loop, l);
     std::vector<PathCall> calls;
     if (iteration >= 0) callsTo(graph, l, roundEnd, calls);
     callsTo(graph, l, outEnd, calls);
@@ -351,14 +364,7 @@ class Analyzer {
       // way out avoids it after every round, or one round fewer is taken.
       std::size_t mark = *bound->roundBlock;
       Longest avoiding = longestFrom(graph, loop.header, [&](std::size_t n) { return loop.body[n] && n != mark; });
-      std::int64_t outAvoiding = -1;
-      for (std::size_t n = 0; n < graph.nodes.size(); ++n) {
-        if (!loop.body[n] || n == mark || !graph.nodes[n].alive || avoiding.dist[n] < 0) continue;
-        if (graph.nodes[n].exits) outAvoiding = std::max(outAvoiding, avoiding.dist[n]);
-        for (auto [to, extra] : graph.nodes[n].successors) {
-          if (!loop.body[to]) outAvoiding = std::max(outAvoiding, avoiding.dist[n] + static_cast<std::int64_t>(extra));
-        }
-      }
+      std::int64_t outAvoiding = longestWayOut(graph, loop, avoiding).first;
       std::uint64_t lastPasses = bound->backEdges == 0 ? 0 : (bound->backEdges - 1) * round + static_cast<std::uint64_t>(out);
       std::uint64_t lastAvoids = outAvoiding < 0 ? 0 : bound->backEdges * round + static_cast<std::uint64_t>(outAvoiding);
       total = std::max(lastPasses, lastAvoids);
