@@ -35,7 +35,8 @@ const char* const kCompileHelp =
     "                        what else it may name)\n"
     "  --emit K              obj (the default), asm, llvm (IR) or header (the C header)\n"
     "  -O0 -O1 -O2 -Os       optimization (default -Os)\n"
-    "  --name PREFIX         the agent's symbol prefix (default: the file's base name)\n"
+    "  --name NAME           the agent's name: what .my_name gives, and the prefix of its\n"
+    "                        symbols (default: the file's base name; a C identifier)\n"
     "  --verify              check the diagnostics against the 'expected-error {{...}}'\n"
     "                        comments in the sources instead of printing them (writes nothing)\n"
     "  -h, --help            show this help\n"
@@ -43,7 +44,7 @@ const char* const kCompileHelp =
 
 const char* const kRunHelp =
     "Usage: aslc run FILE.asl [--interface FILE.asi | --board NAME]... [--target host|rp2040]\n"
-    "                [--env none|stub|maze|robot|FILE.c] [--max-cycles N] [--stats FILE] [-O0|-O1|-O2|-Os]\n"
+    "                [--env none|stub|maze|robot|FILE.c] [--max-cycles N] [--stats FILE] [-O0|-O1|-O2|-Os] [--name NAME]\n"
     "                [--maze FILE [--max-time SECONDS] [--summary OUT.json] [--picture OUT.svg]]\n"
     "                [--trace OUT.svg [--trace-window FROM_US:LENGTH_US]]\n"
     "\n"
@@ -88,6 +89,8 @@ const char* const kRunHelp =
     "                        per phase the most emulator cycles in the agent's own\n"
     "                        code, what 'aslc analyze --timing emulator' bounds)\n"
     "  -O0 -O1 -O2 -Os       optimization (default -Os)\n"
+    "  --name NAME           the agent's name, which .my_name gives (default: the\n"
+    "                        file's base name; a C identifier)\n"
     "  -h, --help            show this help\n"
     "\n"
     "The output files ('-': standard output) are checked before anything is built;\n"
@@ -116,7 +119,8 @@ struct Request {
   std::string board;
   std::string output;
   Emit emit = Emit::Object;
-  std::string name;
+  std::string name;  // the symbol prefix
+  bool nameGiven = false;
   bool verify = false;
   bool maxTimeGiven = false;
   bool targetGiven = false;
@@ -199,7 +203,7 @@ Request parseArguments(Arguments& args, bool run) {
                                                          "-O1", "-O2", "-Os", "--name", "--verify", "--help", "--color",
                                                          "--diagnostics-format", "--error-limit", "-Werror"};
   static constexpr std::string_view kRunOptions[] = {"--interface", "--board", "-I", "--target", "--env", "--max-cycles",
-                                                     "--max-time", "--stats", "--maze", "--summary", "--picture", "--trace", "--trace-window", "-O0", "-O1", "-O2", "-Os",
+                                                     "--max-time", "--stats", "--maze", "--summary", "--picture", "--trace", "--trace-window", "-O0", "-O1", "-O2", "-Os", "--name",
                                                      "--help", "--color",
                                                      "--diagnostics-format", "--error-limit", "-Werror"};
   Request r;
@@ -238,11 +242,12 @@ Request parseArguments(Arguments& args, bool run) {
       else if (*emit == "llvm") r.emit = Emit::Llvm;
       else if (*emit == "header") r.emit = Emit::Header;
       else throw UsageError{"invalid value '" + *emit + "' for --emit; expected obj, asm, llvm or header"};
-    } else if (auto name = !run ? args.value("--name") : std::nullopt) {
+    } else if (auto name = args.value("--name")) {
       if (!validName(*name)) {
         throw UsageError{"invalid value '" + *name + "' for --name; expected a C identifier not starting with 'aslc_'"};
       }
       r.name = *name;
+      r.nameGiven = true;
     } else if (auto env = run ? args.value("--env") : std::nullopt) {
       bool file = env->size() > 2 && env->substr(env->size() - 2) == ".c";
       if (*env != "none" && *env != "stub" && *env != "maze" && *env != "robot" && !file) {
@@ -321,6 +326,7 @@ int command(Arguments& args, bool run) {
     return kErrors;
   }
   Frontend front;
+  front.agentName = r.nameGiven ? r.name : "";
   runFrontend(r.agent.agentPath, r.interfacePaths, r.includes, false, r.agent.target, sources, diags, front);
   std::optional<codegen::AgentModel> model;
   if (front.bounds && front.bounds->complete && !diags.hasErrors()) {

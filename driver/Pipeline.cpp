@@ -43,6 +43,8 @@ void runFrontend(FileId agent, bool interfaceGiven, const IncludeSearch& include
   out.agent = parseAgent(agent, sources, diags);
   if (!diags.stopped()) applyDirectives(*out.agent, includes, sources, diags, out.files);
   if (parseOnly || diags.stopped()) return;
+  if (out.agentName.empty()) out.agentName = std::filesystem::path(sources.name(agent)).stem().string();
+  nameTheAgent(*out.agent, out.agentName);
   checkEmbeddedProfile(*out.agent, sources, diags);
   // The analyses need a well-formed program inside the profile.
   if (diags.hasErrors()) return;

@@ -36,6 +36,9 @@ class DiagnosticSink {
 };
 
 struct Frontend {
+  // In: the agent's name, which `.my_name` gives (empty: the base name of
+  // the agent's file, as Jason names an agent after its source).
+  std::string agentName;
   std::vector<FileId> files;  // every file read, for --verify
   Interface interface;
   std::unique_ptr<ast::Agent> agent;

@@ -64,7 +64,65 @@ TermPtr trueLiteral(SourceRange range) {
   return t;
 }
 
+// `.my_name(T)` as `T = name`, else null.
+TermPtr myNameRelation(Literal& l, std::string_view name) {
+  if (!l.isInternalAction() || l.functor != ".my_name" || l.arity() != 1 || l.hasAnnotations || l.strongNegation) return nullptr;
+  auto atom = std::make_unique<Literal>(l.functorRange);
+  atom->functor = std::string(name);
+  atom->functorRange = l.functorRange;
+  auto relation = std::make_unique<Binary>(l.range, BinaryOp::Unify, std::move(l.args[0]), std::move(atom));
+  relation->opRange = l.functorRange;
+  return relation;
+}
+
+// The formulas of a context or rule body: literals joined by & | not.
+void nameInQuery(TermPtr& t, std::string_view name) {
+  if (auto* l = t->as<Literal>()) {
+    if (TermPtr relation = myNameRelation(*l, name)) t = std::move(relation);
+  } else if (auto* b = t->as<Binary>()) {
+    if (b->op == BinaryOp::And || b->op == BinaryOp::Or) {
+      nameInQuery(b->lhs, name);
+      nameInQuery(b->rhs, name);
+    }
+  } else if (auto* u = t->as<Unary>()) {
+    if (u->op == UnaryOp::Not) nameInQuery(u->operand, name);
+  }
+}
+
+void nameInBody(Body& body, std::string_view name) {
+  for (Formula& f : body.formulas) {
+    if (f.kind == FormulaKind::Action && f.term) {
+      if (auto* l = f.term->as<Literal>()) {
+        if (TermPtr relation = myNameRelation(*l, name)) {
+          f.kind = FormulaKind::Constraint;
+          f.term = std::move(relation);
+        }
+      }
+    }
+    for (ConditionalBody& branch : f.branches) {
+      if (branch.condition) nameInQuery(branch.condition, name);
+      nameInBody(branch.body, name);
+    }
+    if (f.elseBody) nameInBody(*f.elseBody, name);
+    if (!f.operands.empty()) {
+      Body operands{f.range, std::move(f.operands)};
+      nameInBody(operands, name);
+      f.operands = std::move(operands.formulas);
+    }
+  }
+}
+
 }  // namespace
+
+void nameTheAgent(Agent& agent, std::string_view name) {
+  for (Plan& p : agent.plans) {
+    if (p.context) nameInQuery(p.context, name);
+    if (p.body) nameInBody(*p.body, name);
+  }
+  for (Rule& r : agent.rules) {
+    if (r.body) nameInQuery(r.body, name);
+  }
+}
 
 void applyJasonRewrites(Agent& agent) {
   nameFailureArguments(agent);

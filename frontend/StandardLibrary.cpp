@@ -88,7 +88,7 @@ constexpr LibraryEntry kEntries[] = {
     {".max", A, S::Compiled},
     {".member", A, S::Compiled},
     {".min", A, S::Compiled},
-    {".my_name", A, S::MultiAgent},
+    {".my_name", A, S::Compiled},
     {".namespace", A, S::NotYet},
     {".namespace_get_prop", A, S::NotYet},
     {".namespace_set_prop", A, S::NotYet},

@@ -16,6 +16,9 @@
 #    intentions, events, beliefs) must be <= its bound, and equal to it for
 #    the keys of a `// tight: key1 key2` line.
 #
+# A case with a `// name: NAME` line runs as the agent NAME (`--name`):
+# Jason's runner names its agent, and `.my_name` answers that name.
+#
 # A case names the features it needs in a `// features: a, b, c` line. If
 # the environment variable ASLC_CONFORMANCE_UNSUPPORTED (a comma-separated
 # list of feature tags) names one of them, the case is skipped: exit 77.
@@ -109,7 +112,8 @@ fi
 failed=0
 
 # --- 1. run -----------------------------------------------------------------
-"$aslc" run "$case_file" --target "$target" --stats stats.json --max-cycles 100000 \
+agent_name=$(header name | tr -d '[:space:]')
+"$aslc" run "$case_file" --target "$target" --stats stats.json --max-cycles 100000 ${agent_name:+--name "$agent_name"} \
   >stdout 2>stderr
 status=$?
 

@@ -75,7 +75,7 @@ TEST(StandardLibrary, StatusesAndReasons) {
   // Both internal actions and functions (.length is both).
   EXPECT_EQ(compiled, (std::set<std::string>{".print", ".println", ".fail", ".stopMAS", ".atom", ".concat", ".delete",
                                              ".difference", ".empty", ".ground", ".intersection", ".length", ".list",
-                                             ".literal", ".max", ".member", ".min", ".nth", ".number", ".prefix",
+                                             ".literal", ".max", ".member", ".min", ".my_name", ".nth", ".number", ".prefix",
                                              ".range", ".reverse", ".sort", ".string", ".structure", ".sublist",
                                              ".suffix", ".union", "math.abs", "math.acos", "math.asin", "math.atan",
                                              "math.average", "math.ceil", "math.cos", "math.e", "math.floor",
@@ -98,7 +98,7 @@ TEST(StandardLibrary, StatusesAndReasons) {
 
 // The internal actions compiled to runtime calls are exactly the compiled
 // entries other than .print, .println, .fail and .stopMAS (steps of their
-// own), and each has Jason's arities as recorded from Jason.
+// own) and .my_name (a unification: frontend/JasonRewrites.h), and each has Jason's arities as recorded from Jason.
 TEST(StandardLibrary, CompiledActionsHaveJasonsArities) {
   std::set<std::string> arities;
   for (const std::string& line : recorded("stdlib-actions-args.txt")) arities.insert(line);
@@ -119,7 +119,7 @@ TEST(StandardLibrary, CompiledActionsHaveJasonsArities) {
   for (const LibraryEntry& e : standardLibrary()) {
     if (e.kind == LibraryKind::InternalAction && e.status == LibraryStatus::Compiled) compiled.insert(std::string(e.name));
   }
-  for (const char* step : {".print", ".println", ".fail", ".stopMAS"}) compiled.erase(step);
+  for (const char* step : {".print", ".println", ".fail", ".stopMAS", ".my_name"}) compiled.erase(step);
   EXPECT_EQ(calls, compiled);
   EXPECT_EQ(findCompiledAction(".print"), nullptr);
 }
