@@ -354,6 +354,17 @@ class Processor {
     return it->second;
   }
 
+  // The templates every JaCaMo project's agents include (`$jacamoJar/
+  // templates/common-cartago.asl`, Moise's `org-obedient.asl`, ...): their
+  // plans react only to goals and beliefs that JaCaMo's launcher and
+  // organisation artifacts give an agent.
+  static bool isInfrastructureTemplate(std::string_view path) {
+    for (std::string_view package : {"$jacamoJar/templates/", "$jacamo/templates/", "$moiseJar/asl/", "$moise/asl/"}) {
+      if (path.starts_with(package)) return true;
+    }
+    return false;
+  }
+
   void include(const Directive& d, const Literal& call, FileScope& scope) {
     const auto* file = call.args.empty() ? nullptr : call.args[0]->as<String>();
     if (!file || call.args.size() > 2) {
@@ -377,6 +388,12 @@ class Processor {
     std::replace(requested.begin(), requested.end(), '\\', '/');
     std::vector<std::string> searched;
     std::optional<std::string> path = resolve(requested, searched);
+    if (!path && isInfrastructureTemplate(requested)) {
+      auto report = diags_.report(DiagId::InfrastructureLeftOut, file->range, {requested});
+      report.note({}, "the agent compiles as if the include were empty; a copy of the file in an -I folder is compiled instead");
+      chainNotes(report);
+      return;
+    }
     if (!path) {
       auto report = diags_.report(DiagId::IncludeNotFound, file->range, {requested});
       if (!requested.empty() && requested[0] == '$') {
