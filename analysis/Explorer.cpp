@@ -254,7 +254,21 @@ struct Explorer::Impl {
     return true;
   }
 
+  // Jason's atomic intentions: one whose stack holds an atomic plan.
+  bool isAtomic(const Intention& i) const {
+    return std::any_of(i.stack.begin(), i.stack.end(), [&](const Frame& f) { return code[f.plan].atomic; });
+  }
+
   void eventStep(State s, std::vector<State>& out) {
+    // While an atomic intention can run, no event is selected; an event it
+    // waits in is selected before the others.
+    if (std::any_of(s.queue.begin(), s.queue.end(), [&](const Intention& i) { return isAtomic(i); })) {
+      out.push_back(std::move(s));
+      return;
+    }
+    auto atomicEvent = std::find_if(s.events.begin(), s.events.end(),
+                                    [&](const Event& e) { return e.internal && isAtomic(e.owner); });
+    if (atomicEvent != s.events.end()) std::rotate(s.events.begin(), atomicEvent, atomicEvent + 1);
     // An external event without plans is discarded and the next one taken
     // in the same cycle: a loop, since thousands may be queued. An external
     // goal without plans fails, and its -!g plan (if any) handles that.
@@ -326,8 +340,11 @@ struct Explorer::Impl {
       out.push_back(std::move(s));
       return;
     }
-    Intention i = std::move(s.queue.front());
-    s.queue.erase(s.queue.begin());
+    // An atomic intention runs before the others, which keep their order.
+    auto chosen = std::find_if(s.queue.begin(), s.queue.end(), [&](const Intention& q) { return isAtomic(q); });
+    if (chosen == s.queue.end()) chosen = s.queue.begin();
+    Intention i = std::move(*chosen);
+    s.queue.erase(chosen);
     if (!normalize(i)) {
       out.push_back(std::move(s));
       return;

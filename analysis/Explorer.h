@@ -2,8 +2,8 @@
 // contexts, conditions, actions and test goals may come out either way, and
 // belief changes may or may not change the belief base. Scheduling is kept
 // exactly as Jason's (FIFO events, one per cycle, round-robin intentions,
-// one step per cycle), because bounds depend on it. Every real run is one of
-// the explored runs, so the maxima found are sound bounds; on programs whose
+// one step per cycle, an atomic intention and its event first), because
+// bounds depend on it. Every real run is one of the explored runs, so the maxima found are sound bounds; on programs whose
 // contexts do not constrain the schedule they are reached by a real run.
 #pragma once
 

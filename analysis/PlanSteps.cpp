@@ -168,8 +168,17 @@ class BoundBeforeGoals : public BindingVisitor {
 
 }  // namespace
 
+bool isAtomic(const Plan& plan) {
+  if (!plan.label) return false;
+  return std::any_of(plan.label->annotations.begin(), plan.label->annotations.end(), [](const TermPtr& a) {
+    const auto* l = a->as<Literal>();
+    return l && l->functorKind == FunctorKind::Atom && l->functor == "atomic" && l->args.empty() && !l->hasAnnotations;
+  });
+}
+
 PlanCode compilePlan(const Plan& plan, std::size_t index, const TriggerKey& trigger, const GroundArguments& ground) {
   PlanCode code{index, trigger, {}, true, {}, 0};
+  code.atomic = isAtomic(plan);
   if (plan.context) {
     const auto* l = plan.context->as<Literal>();
     code.alwaysApplies = l && l->functorKind == FunctorKind::True;

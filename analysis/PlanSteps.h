@@ -53,7 +53,14 @@ struct PlanCode {
   bool alwaysApplies;       // no context, or `true`
   std::vector<Signature> contextReads;  // beliefs its context reads
   std::size_t variables;    // distinct named variables in the plan
+  // Labelled `@l[atomic]`: while an intention's stack holds such a plan, no
+  // other intention runs and no other event is selected (Jason's atomic
+  // intentions).
+  bool atomic = false;
 };
+
+// Whether a plan's label carries Jason's `atomic` annotation.
+bool isAtomic(const ast::Plan& plan);
 
 // `ground`: Program::groundArguments(), for what the trigger binds.
 PlanCode compilePlan(const ast::Plan& plan, std::size_t index, const TriggerKey& trigger, const GroundArguments& ground);

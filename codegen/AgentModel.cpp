@@ -545,6 +545,7 @@ class Lowerer {
     if (plan.context) forEachVariable(*plan.context, add);
     if (plan.body) forEachVariable(*plan.body, add);
     m.variables = layout.cells;
+    m.atomic = analysis::isAtomic(plan);
     loops_ = analysis::forLoops(plan, layout, program_, bounds_.beliefs);
     for (const analysis::ForLoop& loop : loops_) m.loopCells += loop.cells();
     if (!kindOf(key)) unsupported(plan.trigger.range, "this trigger", "the profile check rejects it");

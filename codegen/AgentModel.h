@@ -143,6 +143,7 @@ struct PlanModel {
   unsigned variables = 0;
   unsigned loopCells = 0;  // after the variables: the `for` loops' solutions
   std::vector<StepModel> steps;
+  bool atomic = false;  // `@l[atomic]` (analysis::PlanCode::atomic)
 };
 
 struct InitialModel {

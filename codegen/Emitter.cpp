@@ -24,6 +24,7 @@ namespace {
 // Mirrors runtime/src/rt.h.
 enum Outcome : std::uint32_t { kContinue, kSuspend, kFail, kHalt, kStop };
 constexpr std::uint32_t kFaultTermTooLarge = 5;  // aslc_fault in runtime/include/aslc/agent.h
+constexpr std::uint16_t kPlanAtomic = 1;            // ASLC_PLAN_ATOMIC in runtime/src/rt.h
 constexpr std::uint32_t kTrailMax = 64;
 // The step tables of large agents: aslc_table_op, ASLC_TABLE_COMPILED, ASLC_TABLE_NOT_LISTED.
 enum TableOp : std::uint8_t { kCompiled, kNoStep, kPrint, kFailStep, kHaltStep, kConstraint, kAchieve, kAchieveAsync,
@@ -988,7 +989,7 @@ class Emitter {
   void emitProgram() {
     auto* predicateTy = StructType::create(c_, {i16_, i16_, i16_, i16_, i16_, i16_, i8_, i8_, i16_, ptr_}, "aslc_predicate");
     auto* triggerTy = StructType::create(c_, {i16_, i16_, i16_, i16_}, "aslc_trigger");
-    auto* planTy = StructType::create(c_, {i16_, i16_, ptr_, i32_}, "aslc_plan");
+    auto* planTy = StructType::create(c_, {i16_, i16_, ptr_, i16_, i16_}, "aslc_plan");
     auto* initialTy = StructType::create(c_, {i32_, i16_, i16_, ptr_}, "aslc_initial");
     auto* ruleTy = StructType::create(c_, {i16_, i16_, i16_, i16_}, "aslc_rule");
     auto* clauseTy = StructType::create(c_, {ptr_, ptr_, i32_}, "aslc_clause");
@@ -1010,7 +1011,7 @@ class Emitter {
     std::vector<Constant*> plans;
     for (const PlanModel& p : m_.plans) {
       plans.push_back(ConstantStruct::get(planTy, {u16(p.steps.size()), u16(p.trigger), patternPtr(p.triggerArgs),
-                                                   u32(p.triggerArgs.count)}));
+                                                   u16(p.triggerArgs.count), u16(p.atomic ? kPlanAtomic : 0)}));
     }
     auto initials = [&](const std::vector<InitialModel>& list) {
       std::vector<Constant*> out;
@@ -1057,10 +1058,11 @@ class Emitter {
 
   // rt.h's ASLC_PROGRAM_* facts.
   std::uint32_t programFlags() const {
-    constexpr std::uint32_t kEmptyPlans = 1u << 0, kFunctions = 1u << 1;
+    constexpr std::uint32_t kEmptyPlans = 1u << 0, kFunctions = 1u << 1, kAtomic = 1u << 2;
     bool empty = std::any_of(m_.plans.begin(), m_.plans.end(), [](const PlanModel& p) { return p.steps.empty(); });
     bool calls = std::any_of(m_.pool.begin(), m_.pool.end(), [](const Cell& c) { return c.tag == kFunction; });
-    return (empty ? kEmptyPlans : 0) | (calls ? kFunctions : 0);
+    bool atomic = std::any_of(m_.plans.begin(), m_.plans.end(), [](const PlanModel& p) { return p.atomic; });
+    return (empty ? kEmptyPlans : 0) | (calls ? kFunctions : 0) | (atomic ? kAtomic : 0);
   }
 
   // The program's function dispatcher (rt.h, aslc_agent_function): a

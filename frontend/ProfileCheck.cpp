@@ -112,10 +112,7 @@ class Checker {
     for (const TermPtr& a : l.annotations) {
       const auto* annotation = a->as<Literal>();
       if (!annotation || annotation->functorKind != FunctorKind::Atom) continue;
-      if (annotation->functor == "atomic" && annotation->args.empty()) {
-        unsupported(a->range, "an atomic plan '@...[atomic]'", "intentions that run without interleaving are " +
-                                                                 std::string(kNotYet));
-      } else if (annotation->functor == "hard_deadline") {
+      if (annotation->functor == "hard_deadline") {
         unsupported(a->range, "a plan deadline 'hard_deadline(...)'", kNotYet);
       }
     }

@@ -210,6 +210,64 @@ static uint32_t new_intention(const aslc_program *p) {
   return ASLC_NONE;
 }
 
+/* ------------------------------------------------------------- atomic intentions */
+
+/* Jason's atomic intentions: while an intention's stack holds an atomic
+ * plan, it is selected before every other intention, and no event is
+ * selected but the one it waits in (which goes first). At most one
+ * intention is atomic: no other runs, and no other event starts a plan,
+ * until it has finished its atomic plans. `state->atomic` names it. */
+
+static bool holds_atomic_plan(const aslc_program *p, aslc_intention *i) {
+  for (uint32_t depth = 0; depth < i->depth; ++depth) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_STACK);
+    if (p->plans[frame_at(p, i, depth)->plan].flags & ASLC_PLAN_ATOMIC) return true;
+  }
+  return false;
+}
+
+/* After a phase: none is atomic once the atomic intention has finished its
+ * atomic plans (or was dropped). */
+static void update_atomic(const aslc_program *p) {
+  aslc_state *s = p->state;
+  if (s->atomic != 0 && !holds_atomic_plan(p, intention_at(p, s->atomic - 1u))) s->atomic = 0;
+}
+
+/* Moves intention `index` to the head of the run queue, the others keeping
+ * their order; false if it is not queued (it waits in an event). */
+static bool run_first(const aslc_program *p, uint32_t index) {
+  aslc_state *s = p->state;
+  for (uint32_t k = 0; k < s->run_count; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_INTENTIONS);
+    uint16_t *slot = &p->run_queue[(s->run_head + k) % p->intention_capacity];
+    if (*slot != index) continue;
+    for (uint32_t j = k; j > 0; --j) {
+      ASLC_LOOP_BOUND(ASLC_BOUND_INTENTIONS);
+      p->run_queue[(s->run_head + j) % p->intention_capacity] = p->run_queue[(s->run_head + j - 1u) % p->intention_capacity];
+    }
+    p->run_queue[s->run_head] = (uint16_t)index;
+    return true;
+  }
+  return false;
+}
+
+/* Moves the event intention `owner` waits in to the head of the queue, the
+ * others keeping their order; `held` has room for one event. */
+static void event_first(const aslc_program *p, uint32_t owner, uint32_t *held) {
+  aslc_state *s = p->state;
+  for (uint32_t k = 0; k < s->event_count; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_EVENTS);
+    if (event_at(p, s->event_head + k)->owner != owner) continue;
+    __builtin_memcpy(held, event_at(p, s->event_head + k), event_stride(p));
+    for (uint32_t j = k; j > 0; --j) {
+      ASLC_LOOP_BOUND(ASLC_BOUND_EVENTS);
+      __builtin_memcpy(event_at(p, s->event_head + j), event_at(p, s->event_head + j - 1u), event_stride(p));
+    }
+    __builtin_memcpy(event_at(p, s->event_head), held, event_stride(p));
+    return;
+  }
+}
+
 /* ------------------------------------------------------------- the cycle */
 
 /* Selects a plan for the oldest event. Events no plan is relevant to that
@@ -220,6 +278,13 @@ static void event_step(const aslc_program *p) {
   uint32_t frame_words = frame_stride(p) / 4;
   uint32_t chosen[frame_words];
   aslc_frame *scratch = (aslc_frame *)chosen;
+  /* Room for an event only where some plan is atomic (at the top: a
+   * variable-length array in an inner block would move sp in a loop). */
+  uint32_t held[(p->flags & ASLC_PROGRAM_ATOMIC) ? event_stride(p) / 4 : 1];
+  if ((p->flags & ASLC_PROGRAM_ATOMIC) && s->atomic != 0) {
+    if (run_first(p, s->atomic - 1u)) return; /* the atomic intention can run: no event is selected */
+    event_first(p, s->atomic - 1u, held);
+  }
   while (s->event_count > 0 && !stopped(p)) {
     ASLC_LOOP_BOUND(ASLC_BOUND_EVENTS); /* each round takes an event; only a discarded one loops */
     aslc_event *e = event_at(p, s->event_head);
@@ -253,6 +318,7 @@ static void event_step(const aslc_program *p) {
       }
       __builtin_memcpy(frame_at(p, i, i->depth), scratch, frame_stride(p));
       i->depth++;
+      if ((p->flags & ASLC_PROGRAM_ATOMIC) && (p->plans[plan].flags & ASLC_PLAN_ATOMIC)) s->atomic = (uint16_t)(index + 1u);
       enqueue(p, index); /* the new plan starts at its first formula */
       return;
     }
@@ -278,6 +344,7 @@ static void event_step(const aslc_program *p) {
 static void intention_step(const aslc_program *p) {
   aslc_state *s = p->state;
   if (s->run_count == 0) return;
+  if ((p->flags & ASLC_PROGRAM_ATOMIC) && s->atomic != 0) run_first(p, s->atomic - 1u); /* it runs before the others */
   uint32_t index = p->run_queue[s->run_head];
   s->run_head = (uint16_t)((s->run_head + 1u) % p->intention_capacity);
   s->run_count--;
@@ -344,12 +411,14 @@ aslc_status aslc_rt_step(const aslc_program *p) {
   if (!stopped(p)) {
     aslc_hook_phase(ASLC_PHASE_PLAN_SELECTION);
     event_step(p);
+    if (p->flags & ASLC_PROGRAM_ATOMIC) update_atomic(p);
     aslc_hook_phase(ASLC_PHASE_NONE);
     observe(p);
   }
   if (!stopped(p)) {
     aslc_hook_phase(ASLC_PHASE_INTENTION);
     intention_step(p);
+    if (p->flags & ASLC_PROGRAM_ATOMIC) update_atomic(p);
     aslc_hook_phase(ASLC_PHASE_NONE);
     observe(p);
   }

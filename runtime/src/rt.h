@@ -107,7 +107,7 @@ typedef struct aslc_state {
   uint16_t run_head, run_count; /* the round-robin queue of intention slots */
   uint16_t intentions_live;     /* runnable plus suspended */
   uint16_t beliefs_held;
-  uint16_t pad;
+  uint16_t atomic; /* 1 + the intention whose stack holds an atomic plan; 0: none */
   aslc_stats stats;
   uint32_t reserved;
 } aslc_state;
@@ -152,8 +152,13 @@ typedef struct aslc_plan {
   uint16_t length;  /* steps */
   uint16_t trigger;
   const aslc_cell *trigger_args; /* the trigger's arguments as a pattern */
-  uint32_t trigger_arg_count;
+  uint16_t trigger_arg_count;
+  uint16_t flags; /* ASLC_PLAN_* */
 } aslc_plan;
+
+/* `@l[atomic]`: while an intention's stack holds the plan, no other
+ * intention runs and no other event is selected (Jason's atomic intentions). */
+#define ASLC_PLAN_ATOMIC 1u
 
 /* The arguments of a `!g` or `?g` formula: a finished goal's trigger is
  * unified with them in the frame that waited (Jason's goal bindings). */
@@ -256,7 +261,8 @@ struct aslc_program {
 
 enum aslc_program_flags {
   ASLC_PROGRAM_EMPTY_PLANS = 1u << 0, /* some plan has no formula */
-  ASLC_PROGRAM_FUNCTIONS = 1u << 1    /* some pattern calls a function (aslc_agent_function) */
+  ASLC_PROGRAM_FUNCTIONS = 1u << 1,   /* some pattern calls a function (aslc_agent_function) */
+  ASLC_PROGRAM_ATOMIC = 1u << 2       /* some plan is atomic (ASLC_PLAN_ATOMIC) */
 };
 
 /* Java's Math.pow for 32-bit values, computed in doubles and rounded once

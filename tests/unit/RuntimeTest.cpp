@@ -260,7 +260,7 @@ class Runtime : public ::testing::Test {
 
   // A plan for `trigger` made of `steps`; select returns the first plan of a trigger.
   uint16_t plan(uint16_t forTrigger, std::vector<Step> steps) {
-    plans.push_back(aslc_plan{static_cast<uint16_t>(steps.size()), forTrigger, nullptr, 0});
+    plans.push_back(aslc_plan{static_cast<uint16_t>(steps.size()), forTrigger, nullptr, 0, 0});
     g_agent.plans.push_back(std::move(steps));
     if (g_agent.planFor.size() <= forTrigger) g_agent.planFor.resize(forTrigger + 1u, ASLC_NO_RELEVANT_PLAN);
     auto id = static_cast<uint16_t>(plans.size() - 1);

@@ -43,10 +43,6 @@ count(0).
 // expected-error@-1:9 {{internal action '.print' in a context or rule is not supported}}
 -?where(_) <- true.
 // expected-error@-1:1 {{a test-goal failure plan '-?where(_)' is not supported by the embedded profile: not implemented yet}}
-@atomic_plan[atomic] +!at <- true.
-// expected-error@-1:14 {{an atomic plan '@...[atomic]' is not supported by the embedded profile: intentions that run without interleaving are not implemented yet}}
-@[atomic] +!at2 <- true.
-// expected-error@-1:3 {{an atomic plan '@...[atomic]' is not supported}}
 +!er <: done <- true.
 // expected-error@-1:9 {{a goal condition '<: ...' (Jason-ER) is not supported by the embedded profile: not implemented yet}}
 +!er2 <- true.
