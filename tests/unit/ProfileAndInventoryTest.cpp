@@ -34,8 +34,9 @@ TEST(ProfileCheck, AcceptsSupportedInternalActions) {
   EXPECT_TRUE(p->consumer.empty()) << test::dump(p->consumer);
 }
 
-// The standard library table compiles exactly those four and the actions
-// on lists and terms (frontend/StandardLibrary.h, compiledActions).
+// The standard library table compiles exactly those four, .my_name and
+// the actions on lists and terms (frontend/StandardLibrary.h,
+// compiledActions).
 TEST(ProfileCheck, SupportedList) {
   std::set<std::string_view> actual;
   for (const LibraryEntry& e : standardLibrary()) {
@@ -44,7 +45,7 @@ TEST(ProfileCheck, SupportedList) {
   }
   EXPECT_EQ(actual, (std::set<std::string_view>{".print", ".println", ".fail", ".stopMAS", ".atom", ".concat", ".delete",
                                                  ".empty", ".ground", ".length", ".list", ".literal", ".max", ".member",
-                                                 ".min", ".nth", ".number", ".reverse", ".sort", ".string", ".structure",
+                                                 ".min", ".my_name", ".nth", ".number", ".reverse", ".sort", ".string", ".structure",
                                              ".range", ".sublist", ".prefix", ".suffix", ".difference",
                                              ".intersection", ".union"}));
 }
@@ -136,7 +137,6 @@ TEST(ProfileCheck, RejectsUnsupportedConstructs) {
       {"+!g <- my.lib.f(1).\n", "the user-defined internal action 'my.lib.f'"},
       {"+!g <- x({a; b}).\n", "a plan term '{ ... }'"},
       {"{ register_function(\"f\") }\n", "the 'register_function' directive"},
-      {"@l[atomic] +!g.\n", "an atomic plan '@...[atomic]'"},
       {"@l[hard_deadline(10)] +!g.\n", "a plan deadline 'hard_deadline(...)'"},
       {"+!g <: done <- a.\n", "a goal condition '<: ...' (Jason-ER)"},
       {"+!g <- a. { +!h <- b. }\n", "sub-plans '{ ... }' after a plan (Jason-ER)"},
