@@ -382,6 +382,17 @@ struct Explorer::Impl {
       case StepKind::Halt:
         emit([&](State& t) { t.halted = true; });
         return;
+      case StepKind::Drop:
+        emit([&](State& t) {
+          if (step.drops & kDropIntentions) t.queue.clear();  // `i` itself is not in it
+          std::erase_if(t.events, [&](const Event& e) {
+            bool goal = keys[e.key].type != ast::TriggerType::Belief;
+            return (step.drops & kDropEvents) || (e.internal && (step.drops & kDropIntentions)) ||
+                   (goal && (step.drops & kDropGoalEvents));
+          });
+          succeed(t);
+        });
+        return;
       case StepKind::Achieve:
         emit([&](State& t) {
           u16 origin = i.origin;

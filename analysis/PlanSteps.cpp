@@ -43,6 +43,7 @@ class Compiler {
           if (l->functor == ".fail") emit(StepKind::Fail, f);
           else if (l->functor == ".stopMAS") emit(StepKind::Halt, f);
           else if (findCompiledAction(l->functor)) emit(StepKind::Library, f);
+          else if (std::uint8_t drops = dropBitsOf(l->functor)) emit(StepKind::Drop, f).drops = drops;
           else emit(StepKind::Print, f);
         } else {
           emit(StepKind::Action, f);
@@ -167,6 +168,15 @@ class BoundBeforeGoals : public BindingVisitor {
 };
 
 }  // namespace
+
+std::uint8_t dropBitsOf(std::string_view name) {
+  // Jason's drop_all_desires extends drop_all_intentions, then also clears
+  // the events for goals.
+  if (name == ".drop_all_intentions") return kDropIntentions;
+  if (name == ".drop_all_desires") return kDropIntentions | kDropGoalEvents;
+  if (name == ".drop_all_events") return kDropEvents;
+  return 0;
+}
 
 bool isAtomic(const Plan& plan) {
   if (!plan.label) return false;

@@ -29,9 +29,19 @@ enum class StepKind : std::uint8_t {
   AddBelief,     // +b
   RemoveBelief,  // -b
   ReplaceBelief, // -+b
+  Drop,          // .drop_all_intentions, .drop_all_desires, .drop_all_events: `drops` says what
   Branch,        // the test of an if/elif, a while, a for head: goes to one of `targets`
   Jump,          // back to a loop test, past an else: costs nothing
 };
+
+// What a Drop step removes, as bits (runtime/src/rt.h's ASLC_DROP_*): every
+// other intention and the events they wait in; the events for goals; or
+// every event (an intention waiting in one can never go on: it goes too).
+enum DropBits : std::uint8_t { kDropIntentions = 1, kDropGoalEvents = 2, kDropEvents = 4 };
+
+// The bits of Jason's internal action `name` that drops intentions or
+// events, or 0.
+std::uint8_t dropBitsOf(std::string_view name);
 
 struct Step {
   StepKind kind;
@@ -44,6 +54,7 @@ struct Step {
   // the plan that answers it hands its bindings back to this frame (Jason
   // unifies the finished goal with the formula that posted it).
   bool bindsBack = false;
+  std::uint8_t drops = 0;  // Drop: DropBits
 };
 
 struct PlanCode {

@@ -42,6 +42,7 @@ bool cannotFail(const Program& program, const PlanCode& plan) {
   for (const Step& step : plan.steps) {
     switch (step.kind) {
       case StepKind::Print:
+      case StepKind::Drop:
       case StepKind::Halt:
       case StepKind::Branch:
       case StepKind::Jump: break;

@@ -594,6 +594,7 @@ class Lowerer {
       case StepKind::Print:
         s.args = pattern(literal->args, &vars);
         return;
+      case StepKind::Drop: s.id = step.drops; return;
       case StepKind::Fail:
       case StepKind::Halt:
       case StepKind::Jump: return;

@@ -148,6 +148,7 @@ class Emitter {
     rtPercept_ = declare("aslc_rt_percept", v, {ptr_, i32_, i32_, ptr_});
     rtPostGoal_ = declare("aslc_rt_post_goal", i32_, {ptr_, i32_, ptr_, i32_, ptr_, i32_, i32_});
     rtPostGoal0_ = declare("aslc_rt_post_goal0", i32_, {ptr_, i32_, i32_, i32_});
+    rtDropAll_ = declare("aslc_rt_drop_all", v, {ptr_, i32_, i32_});
     rtFramesOf_ = declare("aslc_rt_frames_of", i32_, {ptr_, i32_, i32_});
     rtPerceptFlip_ = declare("aslc_rt_percept_flip", v, {ptr_, i32_, i32_, i32_});
     rtFault_ = declare("aslc_rt_fault", v, {ptr_, i32_});
@@ -757,6 +758,9 @@ class Emitter {
         return retOutcome(pcPtr, step.next, kContinue);
       case StepKind::Fail: b_.CreateRet(u32(kFail)); return;
       case StepKind::Halt: b_.CreateRet(u32(kHalt)); return;
+      case StepKind::Drop:
+        b_.CreateCall(rtDropAll_, {p, intention, u32(step.id)});
+        return retOutcome(pcPtr, step.next, kContinue);
       case StepKind::Constraint: {
         b_.CreateStore(u32(0), trailCount(s));
         failUnless(b_.CreateCall(rtTest_, {p, patternPtr(step.args), s.vars, s.trail}));
@@ -1140,7 +1144,7 @@ class Emitter {
   std::vector<GlobalVariable*> beliefStores_;
   Function *rtInit_, *rtStep_, *rtStats_, *rtUnifyArgs_, *rtUnifyEvent_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,
       *rtPrint_, *rtBeliefMatch_, *rtAdd_, *rtRemove_, *rtReplace_, *rtPercept_, *rtPostGoal_,
-      *rtPostGoal0_, *rtFramesOf_, *rtPerceptFlip_, *rtFault_, *rtSolverReset_, *rtSolverMark_, *rtSolverCut_, *rtRuleFirst_, *rtRuleNext_,
+      *rtPostGoal0_, *rtDropAll_, *rtFramesOf_, *rtPerceptFlip_, *rtFault_, *rtSolverReset_, *rtSolverMark_, *rtSolverCut_, *rtRuleFirst_, *rtRuleNext_,
       *loopMark_;
 };
 

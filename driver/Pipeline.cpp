@@ -44,7 +44,7 @@ void runFrontend(FileId agent, bool interfaceGiven, const IncludeSearch& include
   if (!diags.stopped()) applyDirectives(*out.agent, includes, sources, diags, out.files);
   if (parseOnly || diags.stopped()) return;
   if (out.agentName.empty()) out.agentName = std::filesystem::path(sources.name(agent)).stem().string();
-  nameTheAgent(*out.agent, out.agentName);
+  rewriteSimpleActions(*out.agent, out.agentName);
   checkEmbeddedProfile(*out.agent, sources, diags);
   // The analyses need a well-formed program inside the profile.
   if (diags.hasErrors()) return;

@@ -76,37 +76,56 @@ TermPtr myNameRelation(Literal& l, std::string_view name) {
 }
 
 // The formulas of a context or rule body: literals joined by & | not.
-void nameInQuery(TermPtr& t, std::string_view name) {
+void rewriteInQuery(TermPtr& t, std::string_view name) {
   if (auto* l = t->as<Literal>()) {
     if (TermPtr relation = myNameRelation(*l, name)) t = std::move(relation);
   } else if (auto* b = t->as<Binary>()) {
     if (b->op == BinaryOp::And || b->op == BinaryOp::Or) {
-      nameInQuery(b->lhs, name);
-      nameInQuery(b->rhs, name);
+      rewriteInQuery(b->lhs, name);
+      rewriteInQuery(b->rhs, name);
     }
   } else if (auto* u = t->as<Unary>()) {
-    if (u->op == UnaryOp::Not) nameInQuery(u->operand, name);
+    if (u->op == UnaryOp::Not) rewriteInQuery(u->operand, name);
   }
 }
 
-void nameInBody(Body& body, std::string_view name) {
+// `.log(level, args...)` as the formula it is on Jason's console; left as
+// it is when the level is no atom.
+void lowerLog(Formula& f, Literal& l) {
+  const auto* level = l.arity() > 0 ? l.args[0]->as<Literal>() : nullptr;
+  if (!level || level->functorKind != FunctorKind::Atom || level->arity() > 0 || level->hasAnnotations ||
+      level->strongNegation || level->nameSpace) {
+    return;
+  }
+  if (level->functor == "fine" || level->functor == "finer" || level->functor == "finest") {
+    f.kind = FormulaKind::Constraint;
+    f.term = std::make_unique<Binary>(l.range, BinaryOp::Equal, trueLiteral(l.range), trueLiteral(l.range));
+    return;
+  }
+  l.functor = ".print";
+  l.args.erase(l.args.begin());
+}
+
+void rewriteInBody(Body& body, std::string_view name) {
   for (Formula& f : body.formulas) {
     if (f.kind == FormulaKind::Action && f.term) {
       if (auto* l = f.term->as<Literal>()) {
         if (TermPtr relation = myNameRelation(*l, name)) {
           f.kind = FormulaKind::Constraint;
           f.term = std::move(relation);
+        } else if (l->isInternalAction() && l->functor == ".log" && !l->hasAnnotations) {
+          lowerLog(f, *l);
         }
       }
     }
     for (ConditionalBody& branch : f.branches) {
-      if (branch.condition) nameInQuery(branch.condition, name);
-      nameInBody(branch.body, name);
+      if (branch.condition) rewriteInQuery(branch.condition, name);
+      rewriteInBody(branch.body, name);
     }
-    if (f.elseBody) nameInBody(*f.elseBody, name);
+    if (f.elseBody) rewriteInBody(*f.elseBody, name);
     if (!f.operands.empty()) {
       Body operands{f.range, std::move(f.operands)};
-      nameInBody(operands, name);
+      rewriteInBody(operands, name);
       f.operands = std::move(operands.formulas);
     }
   }
@@ -114,13 +133,13 @@ void nameInBody(Body& body, std::string_view name) {
 
 }  // namespace
 
-void nameTheAgent(Agent& agent, std::string_view name) {
+void rewriteSimpleActions(Agent& agent, std::string_view name) {
   for (Plan& p : agent.plans) {
-    if (p.context) nameInQuery(p.context, name);
-    if (p.body) nameInBody(*p.body, name);
+    if (p.context) rewriteInQuery(p.context, name);
+    if (p.body) rewriteInBody(*p.body, name);
   }
   for (Rule& r : agent.rules) {
-    if (r.body) nameInQuery(r.body, name);
+    if (r.body) rewriteInQuery(r.body, name);
   }
 }
 

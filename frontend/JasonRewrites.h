@@ -13,10 +13,18 @@ namespace aslc {
 // answer it; it raises no +b event). The rules stay in source order.
 void applyJasonRewrites(ast::Agent& agent);
 
-// Jason's `.my_name(X)` unifies X with the agent's name: wherever it stands
-// as a formula (a body, a context, a rule, a condition) it becomes the
-// relation `X = name`, so that every analysis sees a plain unification.
-// Before the profile check, which would otherwise see an internal action.
-void nameTheAgent(ast::Agent& agent, std::string_view name);
+// Internal actions that are formulas aslc compiles anyway, rewritten before
+// the profile check (which would otherwise see an internal action):
+// - `.my_name(X)` unifies X with the agent's name: wherever it stands as a
+//   formula (a body, a context, a rule, a condition) it becomes the relation
+//   `X = name`;
+// - `.log(level, args...)` logs its arguments as `.print` writes them, at a
+//   level (an atom): from `info` up (`warning`, `severe`, any other atom)
+//   Jason's console shows the line, which is `.print(args...)`; `fine`,
+//   `finer`, `finest` are below its default level: a formula that does
+//   nothing and always holds (`true == true`), so that the intention still
+//   takes its step there. A `.log` whose level is no atom is left for the
+//   profile check to report.
+void rewriteSimpleActions(ast::Agent& agent, std::string_view agentName);
 
 }  // namespace aslc

@@ -323,6 +323,12 @@ class Checker {
       diags_.report(DiagId::UnknownInternalAction, l.functorRange, {l.functor, didYouMean(l.functor, candidates)});
       return false;
     }
+    if (l.functor == ".log") {  // a valid one is a .print by now (frontend/JasonRewrites.h)
+      const Term* level = l.arity() > 0 ? l.args[0].get() : nullptr;
+      unsupported(level ? level->range : l.range, level ? "this level of '.log'" : "'.log' without a level",
+                  "the level is an atom: severe, warning, info, fine, finer or finest");
+      return false;
+    }
     if (e->status == LibraryStatus::Compiled) return compiledArity(l);
     diags_.report(DiagId::UnsupportedInternalAction, l.functorRange, {l.functor, std::string(reasonFor(e->status, e->kind))});
     return false;
@@ -331,9 +337,15 @@ class Checker {
   // A compiled action called with an arity Jason rejects is an error; one
   // Jason accepts but aslc does not compile (`.max(V, query, M)`) as well.
   bool compiledArity(const Literal& l) {
+    std::size_t n = l.arity();
+    for (std::string_view step : {".drop_all_desires", ".drop_all_events", ".drop_all_intentions"}) {
+      if (l.functor == step && n != 0) {  // steps of their own: Jason takes no argument
+        diags_.report(DiagId::WrongArity, l.range, {"internal action", l.functor, "0 arguments", std::to_string(n)});
+        return false;
+      }
+    }
     const CompiledAction* a = findCompiledAction(l.functor);
     if (!a) return true;
-    std::size_t n = l.arity();
     auto within = [n](std::uint8_t min, std::uint8_t max) { return n >= min && (max == kAnyArgs || n <= max); };
     auto range = [](std::uint8_t min, std::uint8_t max) {
       if (max == kAnyArgs) return std::to_string(min) + " or more arguments";

@@ -210,6 +210,32 @@ static uint32_t new_intention(const aslc_program *p) {
   return ASLC_NONE;
 }
 
+/* Jason's drop_all_*: no event is produced and no failure plan runs; the
+ * intention that asks goes on (it is off the run queue while it runs). */
+void aslc_rt_drop_all(const aslc_program *p, uint32_t current, uint32_t what) {
+  aslc_state *s = p->state;
+  uint32_t kept = 0;
+  for (uint32_t k = 0; k < s->event_count; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_EVENTS);
+    aslc_event *e = event_at(p, s->event_head + k);
+    bool internal = e->owner != ASLC_NONE;
+    bool goal = p->triggers[e->trigger].kind >= ASLC_ADD_GOAL;
+    if ((what & ASLC_DROP_EVENTS) || (internal && (what & ASLC_DROP_INTENTIONS)) || (goal && (what & ASLC_DROP_GOAL_EVENTS))) {
+      if (internal && intention_at(p, e->owner)->depth > 0) release(p, intention_at(p, e->owner));
+      continue;
+    }
+    if (kept != k) __builtin_memcpy(event_at(p, s->event_head + kept), e, event_stride(p));
+    kept++;
+  }
+  s->event_count = (uint16_t)kept;
+  if (!(what & ASLC_DROP_INTENTIONS)) return;
+  for (uint32_t k = 0; k < p->intention_capacity; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_INTENTIONS);
+    if (k != current && intention_at(p, k)->depth > 0) release(p, intention_at(p, k));
+  }
+  s->run_count = 0;
+}
+
 /* ------------------------------------------------------------- atomic intentions */
 
 /* Jason's atomic intentions: while an intention's stack holds an atomic

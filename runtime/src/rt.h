@@ -334,6 +334,14 @@ void aslc_rt_percept_flip(const aslc_program *p, uint32_t predicate, uint32_t pr
 /* Goals: `!g` (owner waits; tail call flag) and `!!g` (owner ASLC_NONE).
  * post_goal0 is the same for a goal without arguments. */
 uint32_t aslc_rt_post_goal0(const aslc_program *p, uint32_t trigger, uint32_t owner, uint32_t tail);
+/* Jason's .drop_all_intentions, .drop_all_desires and .drop_all_events, run
+ * by intention `current`, which goes on: `what` is ASLC_DROP_* bits. */
+enum aslc_drop {
+  ASLC_DROP_INTENTIONS = 1u,  /* every other intention, and the events they wait in */
+  ASLC_DROP_GOAL_EVENTS = 2u, /* the events for goals (+!g, -!g, +?g) */
+  ASLC_DROP_EVENTS = 4u       /* every event; an intention waiting in one goes too */
+};
+void aslc_rt_drop_all(const aslc_program *p, uint32_t current, uint32_t what);
 /* How many frames of plans for `trigger` the intention holds: a goal with a
  * declared depth fails where it is posted once that many are there. */
 uint32_t aslc_rt_frames_of(const aslc_program *p, uint32_t intention, uint32_t trigger);

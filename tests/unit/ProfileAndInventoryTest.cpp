@@ -34,8 +34,8 @@ TEST(ProfileCheck, AcceptsSupportedInternalActions) {
   EXPECT_TRUE(p->consumer.empty()) << test::dump(p->consumer);
 }
 
-// The standard library table compiles exactly those four, .my_name and
-// the actions on lists and terms (frontend/StandardLibrary.h,
+// The standard library table compiles exactly those four, .my_name, .log,
+// the .drop_all_* actions and the actions on lists and terms (frontend/StandardLibrary.h,
 // compiledActions).
 TEST(ProfileCheck, SupportedList) {
   std::set<std::string_view> actual;
@@ -44,8 +44,8 @@ TEST(ProfileCheck, SupportedList) {
     if (e.kind == LibraryKind::InternalAction && e.status == LibraryStatus::Compiled) actual.insert(e.name);
   }
   EXPECT_EQ(actual, (std::set<std::string_view>{".print", ".println", ".fail", ".stopMAS", ".atom", ".concat", ".delete",
-                                                 ".empty", ".ground", ".length", ".list", ".literal", ".max", ".member",
-                                                 ".min", ".my_name", ".nth", ".number", ".reverse", ".sort", ".string", ".structure",
+                                                 ".drop_all_desires", ".drop_all_events", ".drop_all_intentions", ".empty", ".ground", ".length", ".list", ".literal", ".max", ".member",
+                                                 ".log", ".min", ".my_name", ".nth", ".number", ".reverse", ".sort", ".string", ".structure",
                                              ".range", ".sublist", ".prefix", ".suffix", ".difference",
                                              ".intersection", ".union"}));
 }

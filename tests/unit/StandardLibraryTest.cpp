@@ -74,8 +74,8 @@ TEST(StandardLibrary, StatusesAndReasons) {
   }
   // Both internal actions and functions (.length is both).
   EXPECT_EQ(compiled, (std::set<std::string>{".print", ".println", ".fail", ".stopMAS", ".atom", ".concat", ".delete",
-                                             ".difference", ".empty", ".ground", ".intersection", ".length", ".list",
-                                             ".literal", ".max", ".member", ".min", ".my_name", ".nth", ".number", ".prefix",
+                                             ".difference", ".drop_all_desires", ".drop_all_events", ".drop_all_intentions", ".empty", ".ground", ".intersection", ".length", ".list",
+                                             ".literal", ".log", ".max", ".member", ".min", ".my_name", ".nth", ".number", ".prefix",
                                              ".range", ".reverse", ".sort", ".string", ".structure", ".sublist",
                                              ".suffix", ".union", "math.abs", "math.acos", "math.asin", "math.atan",
                                              "math.average", "math.ceil", "math.cos", "math.e", "math.floor",
@@ -98,7 +98,8 @@ TEST(StandardLibrary, StatusesAndReasons) {
 
 // The internal actions compiled to runtime calls are exactly the compiled
 // entries other than .print, .println, .fail and .stopMAS (steps of their
-// own) and .my_name (a unification: frontend/JasonRewrites.h), and each has Jason's arities as recorded from Jason.
+// own, as are the .drop_all_* actions), .my_name and .log (a unification
+// and a .print: frontend/JasonRewrites.h), and each has Jason's arities as recorded from Jason.
 TEST(StandardLibrary, CompiledActionsHaveJasonsArities) {
   std::set<std::string> arities;
   for (const std::string& line : recorded("stdlib-actions-args.txt")) arities.insert(line);
@@ -119,7 +120,10 @@ TEST(StandardLibrary, CompiledActionsHaveJasonsArities) {
   for (const LibraryEntry& e : standardLibrary()) {
     if (e.kind == LibraryKind::InternalAction && e.status == LibraryStatus::Compiled) compiled.insert(std::string(e.name));
   }
-  for (const char* step : {".print", ".println", ".fail", ".stopMAS", ".my_name"}) compiled.erase(step);
+  for (const char* step : {".print", ".println", ".fail", ".stopMAS", ".my_name", ".log", ".drop_all_desires", ".drop_all_events",
+                           ".drop_all_intentions"}) {
+    compiled.erase(step);
+  }
   EXPECT_EQ(calls, compiled);
   EXPECT_EQ(findCompiledAction(".print"), nullptr);
 }
@@ -129,8 +133,11 @@ TEST(StandardLibrary, CompiledActionsHaveJasonsArities) {
 // arguments: with one, `.count` and `.length` are functions.)
 TEST(StandardLibrary, NoStandardInternalActionIsUnknown) {
   for (const std::string& action : recorded("stdlib-actions.txt")) {
+    // Rewritten before the profile check (frontend/JasonRewrites.h).
+    if (action == ".log" || action == ".my_name") continue;
     // A compiled runtime call takes its own arity (others are wrong-arity errors).
     std::string args = "(x, y)";
+    if (action.starts_with(".drop_all_")) args = "";  // no argument
     if (const CompiledAction* a = findCompiledAction(action)) {
       args = "(x";
       for (unsigned k = 1; k < a->minArgs; ++k) args += ", x";

@@ -63,9 +63,8 @@ count(0).
 { end }
 +!lib <- .wait(10); .log(info, x); .map.put(M, k, v); .df_register(s).
 // expected-error@-1:10 {{internal action '.wait' is not supported by the embedded profile: not implemented yet}}
-// expected-error@-2:21 {{internal action '.log' is not supported by the embedded profile: not implemented yet}}
-// expected-error@-3:36 {{internal action '.map.put' is not supported by the embedded profile: not implemented yet}}
-// expected-error@-4:55 {{internal action '.df_register' is not supported by the embedded profile: one agent runs per program}}
+// expected-error@-2:36 {{internal action '.map.put' is not supported by the embedded profile: not implemented yet}}
+// expected-error@-3:55 {{internal action '.df_register' is not supported by the embedded profile: one agent runs per program}}
 +!files <- .list_files(".", L).
 // expected-error@-1:12 {{internal action '.list_files' is not supported by the embedded profile: it needs a file system or a logger}}
 +!fn <- .print("R=", math.random, " ", math.random(10)); X = system.time; .print(X).
