@@ -7,7 +7,7 @@
 +!start : door_open & window_open <- forward; if (alarm) { !!panic }.
 // expected-warning@-1:11 {{this context can never hold: 'door_open/0' is never added, is no percept, no initial belief and no rule head}}
 // expected-warning@-2:51 {{this context can never hold: 'alarm/0' is never added, is no percept, no initial belief and no rule head}}
-// expected-error@-3:62 {{no plan handles goal 'panic'}}
+// expected-warning@-3:62 {{no plan handles goal 'panic'}}
 // expected-note@* {{no interface is given, so no belief comes from an environment (declare percepts with --interface FILE.asi or --board)}}
 // expected-note@* {{no interface is given, so no belief comes from an environment (declare percepts with --interface FILE.asi or --board)}}
 +door_open <- forward.
