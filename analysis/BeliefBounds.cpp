@@ -65,7 +65,10 @@ bool addTuples(const Literal& literal, std::optional<std::size_t> plan, const Va
 
 std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations& declarations,
                                       const std::vector<Signature>& percepts, const ValueDomains& domains,
-                                      const TermWidths& widths, DiagnosticEngine& diags, bool& complete) {
+                                      const TermWidths* widths, DiagnosticEngine* diags, bool& complete) {
+  auto cellsOf = [&](const Term& literal, std::optional<std::size_t> plan) {
+    return widths ? widths->argumentCells(literal, plan) : 0u;
+  };
   const Agent& agent = program.agent();
   std::map<Signature, std::vector<AddSite>> adds;
   std::map<Signature, std::vector<AddSite>> replaces;
@@ -79,7 +82,7 @@ std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations
   for (const Belief& b : agent.beliefs) {
     if (auto sig = signatureOf(*b.literal)) {
       if (!addTuples(*b.literal->as<Literal>(), std::nullopt, domains, initial[*sig])) ++nonGroundInitial[*sig];
-      initialCells[*sig] = std::max(initialCells[*sig], widths.argumentCells(*b.literal, std::nullopt));
+      initialCells[*sig] = std::max(initialCells[*sig], cellsOf(*b.literal, std::nullopt));
     }
   }
 
@@ -110,7 +113,7 @@ std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations
     std::vector<AddSite> growing = adds[sig];
     if (!adds[sig].empty()) growing.insert(growing.end(), replaces[sig].begin(), replaces[sig].end());
     for (const AddSite& site : growing) {
-      bound.cellsEach = std::max(bound.cellsEach, widths.argumentCells(*site.formula->term, site.planIndex));
+      bound.cellsEach = std::max(bound.cellsEach, cellsOf(*site.formula->term, site.planIndex));
       if (!addTuples(*site.formula->term->as<Literal>(), site.planIndex, domains, held)) {
         unbounded = &site;
         break;
@@ -119,7 +122,7 @@ std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations
     auto count = static_cast<unsigned>(held.size()) + nonGroundInitial[sig];
     if (!adds[sig].empty()) why += " + added by '+" + sig.name + "'";
     for (const AddSite& site : replaces[sig]) {
-      bound.cellsEach = std::max(bound.cellsEach, widths.argumentCells(*site.formula->term, site.planIndex));
+      bound.cellsEach = std::max(bound.cellsEach, cellsOf(*site.formula->term, site.planIndex));
     }
     if (!replaces[sig].empty()) {
       // `-+b` removes one b and adds one: it never grows a non-empty set.
@@ -132,7 +135,7 @@ std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations
         why = "declared capacity";
       } else {
         complete = false;
-        diags.report(DiagId::UnboundedBeliefs, unbounded->formula->range,
+        if (diags) diags->report(DiagId::UnboundedBeliefs, unbounded->formula->range,
                      {"'+" + sig.str() + "' adds beliefs whose arguments do not come from a finite domain"})
             .note({}, "declare a capacity: '{ capacity(" + sig.str() + ", N) }' in the agent or 'belief " + sig.name +
                           "(...)[capacity(N)].' in an interface file");

@@ -15,9 +15,10 @@ namespace aslc::analysis {
 // (and `-+b` next to one) can add, from the values their arguments can
 // take. Reports unbounded-beliefs for a predicate that can grow without a
 // declared capacity. `percepts` hold one instance each (a percept function
-// returns one value).
+// returns one value). The counts need no widths: without `widths` the
+// cells per belief are left out, and without `diags` nothing is reported.
 std::vector<BeliefBound> boundBeliefs(const Program& program, const Declarations& declarations,
                                       const std::vector<Signature>& percepts, const ValueDomains& domains,
-                                      const TermWidths& widths, DiagnosticEngine& diags, bool& complete);
+                                      const TermWidths* widths, DiagnosticEngine* diags, bool& complete);
 
 }  // namespace aslc::analysis

@@ -406,7 +406,12 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   Explorer explorer(program, sources, percepts);
   const std::vector<PlanCode>& code = explorer.plans();
   TermFlows flows = collectTermFlows(program.agent());
-  TermWidths widths = computeTermWidths(program, flows, percepts, diags, b.complete);
+  // How many beliefs each predicate holds needs no widths (the cells each
+  // takes come below): a .findall's result is sized from it, and the
+  // exploration posts an .abolish's events for it.
+  bool counted = true;
+  std::vector<BeliefBound> held = boundBeliefs(program, declarations, percepts, domains, nullptr, nullptr, counted);
+  TermWidths widths = computeTermWidths(program, flows, percepts, diags, b.complete, &held);
   for (const PlanCode& plan : code) {
     // Terms are built on the C stack while a formula runs; a frame keeps
     // only its variables.
@@ -427,6 +432,7 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   b.solver = solverSize(program, clauseCells, b.ruleDepths);
 
   ExplorationLimits limits;
+  for (const BeliefBound& belief : held) limits.beliefCounts[belief.signature] = belief.count;
   auto eventsBudget = declarations.budgets.find("events");
   // Plans that react to percepts: the environment may change a percept in
   // every cycle, and only one event is handled per cycle.
@@ -559,7 +565,7 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
     }
   }
 
-  b.beliefs = boundBeliefs(program, declarations, percepts, domains, widths, diags, b.complete);
+  b.beliefs = boundBeliefs(program, declarations, percepts, domains, &widths, &diags, b.complete);
   BeliefOrder order = beliefOrder(program.agent());
   for (BeliefBound& belief : b.beliefs) {
     b.beliefsTotal += belief.count;

@@ -117,6 +117,7 @@ struct Explorer::Impl {
   std::set<std::pair<std::size_t, std::size_t>> racePairs;
   std::optional<unsigned> capacity;
   const std::set<TriggerKey>* limitedGoals = nullptr;
+  const std::map<Signature, unsigned>* beliefCounts = nullptr;
   // Per plan, what its steps from a pc on may do (findRaces asks in every
   // state; a plan of 20,000 steps must not be read again in each): the last
   // action, the last belief change, and the last change of each belief.
@@ -419,6 +420,19 @@ struct Explorer::Impl {
         emit(succeed);  // no change: the intention goes on
         emit([&](State& t) { post(t, eventKey(), advanced()); });
         return;
+      case StepKind::Abolish: {
+        // Any number of the predicate's beliefs may match: each removal
+        // posts an external event, and the intention goes on.
+        auto held = beliefCounts->find(step.event->signature);
+        unsigned most = held == beliefCounts->end() || !hasPlans(*step.event) ? 0 : held->second;
+        for (unsigned removed = 0; removed <= most; ++removed) {
+          emit([&](State& t) {
+            for (unsigned k = 0; k < removed; ++k) push(t, Event{eventKey(), siteOrigins.at({top.plan, here}), false, kNone, {}});
+            succeed(t);
+          });
+        }
+        return;
+      }
       case StepKind::ReplaceBelief: {
         TriggerKey removal{ast::TriggerOp::Remove, ast::TriggerType::Belief, step.event->signature};
         bool removalEvents = hasPlans(removal);
@@ -562,7 +576,7 @@ struct Explorer::Impl {
         const Step& step = plan.steps[pc];
         if (step.kind == StepKind::Action) facts.lastAction = pc;
         bool changesBelief = step.kind == StepKind::AddBelief || step.kind == StepKind::RemoveBelief ||
-                             step.kind == StepKind::ReplaceBelief;
+                             step.kind == StepKind::ReplaceBelief || step.kind == StepKind::Abolish;
         if (changesBelief && step.event) {
           facts.lastChange = pc;
           facts.lastChangeOf[step.event->signature] = pc;
@@ -572,6 +586,8 @@ struct Explorer::Impl {
           siteOrigins[{&plan - code.data(), pc}] = addOrigin(step.range, "!!" + step.event->signature.name);
         } else if (step.kind == StepKind::ReplaceBelief) {
           siteOrigins[{&plan - code.data(), pc}] = addOrigin(step.range, "-+" + step.event->signature.name);
+        } else if (step.kind == StepKind::Abolish) {
+          siteOrigins[{&plan - code.data(), pc}] = addOrigin(step.range, ".abolish(" + step.event->signature.name + ")");
         }
       }
     }
@@ -609,6 +625,7 @@ Exploration Explorer::run(const ExplorationLimits& limits) {
   Impl impl(program_, sources_, code_, origins_);
   impl.capacity = limits.eventCapacity;
   impl.limitedGoals = &limits.limitedGoals;
+  impl.beliefCounts = &limits.beliefCounts;
   impl.prepare(percepts_);
   State initial = impl.initialState();
   initial.percepts.assign(impl.perceptKeys.size(), 0);

@@ -7,6 +7,7 @@
 // contexts do not constrain the schedule they are reached by a real run.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -55,6 +56,9 @@ struct ExplorationLimits {
   // Goals with a declared depth: a `!g` for one may fail where it is posted
   // (the generated code's check at the depth).
   std::set<TriggerKey> limitedGoals;
+  // The most beliefs each predicate holds: an .abolish removes up to that
+  // many, each posting its event (a predicate not listed: none).
+  std::map<Signature, unsigned> beliefCounts;
 };
 
 // One possible race: an intention that can act while an event whose plans'

@@ -107,6 +107,11 @@ void outsideLoops(const Body& body, Fn&& fn) {
 
 }  // namespace
 
+std::optional<std::uint64_t> querySolutions(const Term& query, const Program& program,
+                                            const std::vector<BeliefBound>& beliefs) {
+  return Counter(program, beliefs).solutions(query);
+}
+
 std::vector<ForLoop> forLoops(const Plan& plan, const FrameLayout& frame, const Program& program,
                               const std::vector<BeliefBound>& beliefs) {
   std::vector<ForLoop> loops;

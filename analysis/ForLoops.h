@@ -4,6 +4,8 @@
 // sizes frames with the same layout.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,12 @@ struct ForLoop {
   std::vector<std::string> locals;     // every variable first used in the loop: unbound before each iteration
   unsigned cells() const { return 1 + capacity * solutionCells; }
 };
+
+// The most solutions `query` has (a context's formula): see ForLoop's
+// capacity; none through recursive rules or beyond kMaxForSolutions. A
+// .findall's result is sized from it.
+std::optional<std::uint64_t> querySolutions(const ast::Term& query, const Program& program,
+                                            const std::vector<BeliefBound>& beliefs);
 
 // The plan's loops in source order; the first starts after the variables
 // of `frame` (the plan's layout, whose rooms the solutions keep).

@@ -89,6 +89,7 @@ bool lastStep(const PlanCode& plan, std::size_t pc) {
 }  // namespace
 
 bool startsIntention(const Program& program, const Step& step) {
+  if (step.kind == StepKind::Abolish) return !program.plansFor(*step.event).empty();
   return step.kind == StepKind::AchieveAsync ||
          (step.kind == StepKind::ReplaceBelief && !program.plansFor(removalOf(step)).empty());
 }
@@ -133,7 +134,8 @@ IntentionStarts countIntentionStarts(const Program& program, const std::vector<P
     for (std::size_t pc = 0; pc < code[p].steps.size(); ++pc) {
       const Step& step = code[p].steps[pc];
       if (!step.event || step.kind == StepKind::Branch) continue;
-      std::uint64_t each = loops[p][pc] ? kUnbounded : 1;
+      // An .abolish posts as many events as beliefs match: not counted here.
+      std::uint64_t each = loops[p][pc] || step.kind == StepKind::Abolish ? kUnbounded : 1;
       posted[graph.id(*step.event)] = add(posted[graph.id(*step.event)], each);
       if (step.kind == StepKind::ReplaceBelief && graph.hasPlans(removalOf(step))) {
         posted[graph.id(removalOf(step))] = add(posted[graph.id(removalOf(step))], each);
@@ -211,13 +213,15 @@ IntentionStarts countIntentionStarts(const Program& program, const std::vector<P
     for (std::size_t pc = 0; pc < code[p].steps.size(); ++pc) {
       const Step& step = code[p].steps[pc];
       if (!step.event || !startsIntention(program, step) || handsOver(code[p], pc) || runs == 0) continue;
-      std::string what = (step.kind == StepKind::AchieveAsync ? "!!" : "-+") + step.event->signature.name;
-      IntentionStart start{step.range, what, loops[p][pc] ? kUnbounded : runs};
+      bool abolish = step.kind == StepKind::Abolish;
+      std::string what = (step.kind == StepKind::AchieveAsync ? "!!" : abolish ? ".abolish " : "-+") + step.event->signature.name;
+      IntentionStart start{step.range, what, loops[p][pc] || abolish ? kUnbounded : runs};
       if (start.count == kUnbounded && !result.uncounted) {
         result.uncounted = start;
-        result.why = loops[p][pc] ? "it is inside a loop, which may run any number of times"
-                                  : "the plan it is in, for '" + code[p].trigger.str() +
-                                        "', may run any number of times: a recursion, or a loop, posts its event";
+        result.why = abolish        ? "it removes as many beliefs as match, each starting an intention"
+                     : loops[p][pc] ? "it is inside a loop, which may run any number of times"
+                                    : "the plan it is in, for '" + code[p].trigger.str() +
+                                          "', may run any number of times: a recursion, or a loop, posts its event";
       }
       result.starts.push_back(start);
     }
@@ -229,6 +233,7 @@ IntentionStarts countIntentionStarts(const Program& program, const std::vector<P
   for (const PlanCode& plan : code) {
     for (const Step& step : plan.steps) {
       postsTwice |= step.kind == StepKind::ReplaceBelief && graph.hasPlans(removalOf(step));
+      postsTwice |= step.kind == StepKind::Abolish && graph.hasPlans(*step.event);
     }
   }
   result.events = postsTwice ? total : std::max<std::uint64_t>(initialEvents, 1);

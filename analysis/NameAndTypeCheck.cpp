@@ -395,6 +395,21 @@ class Checker {
   // variables it read whole.
   void libraryCall(const Literal& l, const CompiledAction& a, Env& env, const std::string& need) {
     std::size_t n = l.args.size();
+    if (a.query >= 0) {
+      // .findall, .setof, .count: the query as a context; the template's
+      // variables must be bound by it (or before), and only the result is
+      // bound after (Jason keeps the query's bindings to itself).
+      Env inside = env;
+      condition(*l.args[argumentAt(a.query, n)], inside);
+      for (std::size_t k = 0; k + 1 < n; ++k) {
+        if (k != argumentAt(a.query, n)) value(*l.args[k], inside, &need);
+      }
+      bindAll(*l.args.back(), env);
+      if (l.functor == ".count") {
+        if (const auto* v = l.args.back()->as<Variable>(); v && !v->anonymous()) env.learn(v->name, {Type::Int, v->range});
+      }
+      return;
+    }
     for (std::size_t k = 0; k < n; ++k) {
       Typed t = value(*l.args[k], env, a.needsValue(k, n) ? &need : nullptr);
       // Where a string is known here, Jason's string form would make a new

@@ -72,6 +72,8 @@ class PlanChecker {
         if (f.kind == FormulaKind::RemoveBelief || f.kind == FormulaKind::ReplaceBelief) {
           addSignature(beliefsRemoved_, *f.term);
         }
+        const auto* call = f.kind == FormulaKind::Action && f.term ? f.term->as<Literal>() : nullptr;
+        if (call && call->functor == ".abolish" && call->args.size() == 1) addSignature(beliefsRemoved_, *call->args[0]);
       });
     }
     for (const auto& [key, plans] : program_.plansByTrigger()) {

@@ -30,6 +30,7 @@ enum class StepKind : std::uint8_t {
   RemoveBelief,  // -b
   ReplaceBelief, // -+b
   Drop,          // .drop_all_intentions, .drop_all_desires, .drop_all_events: `drops` says what
+  Abolish,       // .abolish(b): removes every match, each posting an external -b (event: -b)
   Branch,        // the test of an if/elif, a while, a for head: goes to one of `targets`
   Jump,          // back to a loop test, past an else: costs nothing
 };

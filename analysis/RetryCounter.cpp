@@ -60,7 +60,7 @@ bool cannotFail(const Program& program, const PlanCode& plan) {
 // Whether `step` changes a belief of `counter`.
 bool changes(const Step& step, const Signature& counter) {
   bool change = step.kind == StepKind::AddBelief || step.kind == StepKind::RemoveBelief ||
-                step.kind == StepKind::ReplaceBelief;
+                step.kind == StepKind::ReplaceBelief || step.kind == StepKind::Abolish;
   return change && step.event && step.event->signature == counter;
 }
 

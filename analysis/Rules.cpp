@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "frontend/AstWalk.h"
+#include "frontend/StandardLibrary.h"
 #include "support/StableSort.h"
 
 namespace aslc::analysis {
@@ -175,6 +176,12 @@ template <typename Fn>
 void forEachQuery(const Body& body, Fn&& fn) {
   for (const Formula& f : body.formulas) {
     if (f.kind == FormulaKind::Test && f.term) fn(*f.term);
+    // The query of .findall, .setof, .count.
+    const auto* call = f.kind == FormulaKind::Action && f.term ? f.term->as<Literal>() : nullptr;
+    const CompiledAction* action = call && call->isInternalAction() ? findCompiledAction(call->functor) : nullptr;
+    if (action && action->query >= 0 && call->args.size() > static_cast<std::size_t>(action->query)) {
+      fn(*call->args[argumentAt(action->query, call->args.size())]);
+    }
     for (const ConditionalBody& branch : f.branches) {
       if (branch.condition) fn(*branch.condition);
       forEachQuery(branch.body, fn);

@@ -211,8 +211,17 @@ class Collector : public BindingVisitor {
       case FormulaKind::Constraint: conditionParts(*t, bound); return;
       case FormulaKind::Action:
         if (const auto* l = t->as<Literal>(); l && l->isInternalAction()) {
-          for (const TermPtr& a : l->args) printed.push_back({a.get(), plan_});
-          if (findCompiledAction(l->functor)) libraryCalls.push_back({l, plan_, restrictedTo(bound, *l)});
+          const CompiledAction* a = findCompiledAction(l->functor);
+          if (l->functor == ".abolish" && l->args.size() == 1) {
+            use(Flow::Belief, *l->args[0], false, bound, true);  // a pattern, as -b's
+            return;
+          }
+          for (std::size_t k = 0; k < l->args.size(); ++k) {
+            // A query is solved as a context is: its literals meet the beliefs.
+            if (a && a->query >= 0 && argumentAt(a->query, l->args.size()) == k) conditionParts(*l->args[k], bound);
+            else printed.push_back({l->args[k].get(), plan_});
+          }
+          if (a) libraryCalls.push_back({l, plan_, restrictedTo(bound, *l)});
         }
         return;
       default: return;

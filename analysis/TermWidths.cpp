@@ -6,6 +6,7 @@
 
 #include "analysis/Annotations.h"
 #include "analysis/Bindings.h"
+#include "analysis/ForLoops.h"
 #include "analysis/TermFlows.h"
 #include "analysis/Rules.h"
 #include "frontend/AstWalk.h"
@@ -87,6 +88,10 @@ class Solver {
       : agent_(agent), widths_(widths), annotations_(std::move(annotations)), answers_(std::move(answers)) {}
 
   bool changed = false;
+  // Bound the solutions of a .findall's query (computeTermWidths).
+  const Program* program = nullptr;
+  const std::vector<BeliefBound>* beliefs = nullptr;
+  std::set<const Literal*> unboundedQueries;  // .findall and .setof calls whose solutions have no bound
   std::map<const Term*, unsigned> tooLarge;  // terms that can exceed the limit, and the cells first seen
 
   // A variable that may be unbound where it would take a structure with
@@ -237,6 +242,18 @@ class Solver {
           break;
         }
         case ResultCells::Part: cells = built(*args[argumentAt(o.from, args.size())], c.plan); break;
+        case ResultCells::Collected: {
+          // One instance of the template per solution, each in a list cell, then [].
+          auto n = beliefs ? querySolutions(*args[argumentAt(action->query, args.size())], *program, *beliefs) : std::nullopt;
+          if (!n) {
+            unboundedQueries.insert(c.call);
+            cells = kMaxTermCells;
+            break;
+          }
+          unsigned each = built(*args[argumentAt(o.from, args.size())], c.plan) + 1;
+          cells = checked(*c.call, static_cast<unsigned>(*n * each + 1));
+          break;
+        }
         case ResultCells::Joined: {
           unsigned joined = 1;
           for (std::size_t j = 0; j + 1 < args.size(); ++j) joined += built(*args[j], c.plan) - 1;
@@ -502,7 +519,7 @@ void placeVariables(const Occurrences& in, FrameLayout& layout) {
 }  // namespace
 
 TermWidths computeTermWidths(const Program& program, const TermFlows& collected, const std::vector<Signature>& percepts,
-                             DiagnosticEngine& diags, bool& complete) {
+                             DiagnosticEngine& diags, bool& complete, const std::vector<BeliefBound>* beliefs) {
   const Agent& agent = program.agent();
   TermWidths widths;
   for (const Plan& plan : agent.plans) widths.frames.push_back(initialLayout(plan));
@@ -511,6 +528,8 @@ TermWidths computeTermWidths(const Program& program, const TermFlows& collected,
   const std::vector<Use>& uses = collected.uses;
 
   Solver solver(agent, widths, storedAnnotations(agent), collected.answers);
+  solver.program = &program;
+  solver.beliefs = beliefs;
   // What each channel carries: constants, percepts, and the plans' and
   // clauses' writes.
   auto constants = [&](Flow flow, const Term& literal) {
@@ -543,6 +562,12 @@ TermWidths computeTermWidths(const Program& program, const TermFlows& collected,
     diags.report(DiagId::UnboundedTerm, term->range, {std::to_string(kMaxTermCells)})
         .note({}, "a variable bound to a structure or list holds a copy of it; a list that a recursion keeps extending "
                   "has no static bound");
+  }
+  for (const Literal* call : solver.unboundedQueries) {
+    complete = false;
+    diags.report(DiagId::UnboundedTerm, call->range, {std::to_string(kMaxTermCells)})
+        .note({}, "its list holds one term per solution of its query, and the solutions have no static bound (a rule "
+                  "that recurses, or more than " + std::to_string(kMaxForSolutions) + ")");
   }
   std::vector<std::pair<const Term*, Solver::Sharing>> shared(solver.shared.begin(), solver.shared.end());
   std::sort(shared.begin(), shared.end(), [](const auto& x, const auto& y) { return x.first->range.begin < y.first->range.begin; });

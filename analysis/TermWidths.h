@@ -17,6 +17,8 @@
 
 namespace aslc::analysis {
 
+struct BeliefBound;
+
 // The runtime builds a term in at most this many cells (on the C stack:
 // runtime/src/internal.h, ASLC_SCRATCH_CELLS); a larger one is an error.
 inline constexpr unsigned kMaxTermCells = 32;
@@ -54,8 +56,10 @@ struct TermWidths {
 // Solves the rooms from `flows` (collectTermFlows). Reports unbounded-term
 // where a term can grow beyond kMaxTermCells (a list that a recursion keeps
 // extending); `complete` becomes false then. `percepts` carry int and float
-// arguments, one cell each.
+// arguments, one cell each. `beliefs` (their counts) bound the solutions
+// of a .findall's query, and so its result; without them, or where they
+// do not bound it, the result is unbounded-term.
 TermWidths computeTermWidths(const Program& program, const TermFlows& flows, const std::vector<Signature>& percepts,
-                             DiagnosticEngine& diags, bool& complete);
+                             DiagnosticEngine& diags, bool& complete, const std::vector<BeliefBound>* beliefs = nullptr);
 
 }  // namespace aslc::analysis

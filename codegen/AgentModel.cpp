@@ -615,10 +615,48 @@ class Lowerer {
         return;
       }
       case StepKind::Constraint: s.args = pattern(*f.term, &vars); return;
-      case StepKind::Library:
+      case StepKind::Library: {
         s.library = findCompiledAction(literal->functor);
-        s.args = pattern(literal->args, &vars);
+        if (s.library->query < 0) {
+          s.args = pattern(literal->args, &vars);
+          return;
+        }
+        // The query is searched as a context is; the other arguments (the
+        // template, the result) are patterns one after another.
+        std::size_t q = argumentAt(s.library->query, literal->args.size());
+        s.query = query(*literal->args[q], vars);
+        s.args = {static_cast<std::uint32_t>(model_.pool.size()), 0};
+        for (std::size_t k = 0; k < literal->args.size(); ++k) {
+          if (k == q) continue;
+          encode(*literal->args[k], &vars, model_.pool);
+          s.args.count++;
+        }
         return;
+      }
+      case StepKind::Abolish: {
+        const auto* pattern = literal->args[0]->as<Literal>();
+        if (!step.event || !pattern) {
+          unsupported(f.range, "'.abolish' of a variable", "goals and beliefs must name a fixed predicate so that the plan library can be analysed");
+          return;
+        }
+        s.id = predicate(step.event->signature);
+        s.args = beliefArgs(*pattern, &vars, BeliefUse::Query);
+        changedByBody_.insert(step.event->signature);
+        // Jason's events carry no annotations; a predicate that stores none
+        // would give them its implied source.
+        if (!model_.predicates[s.id].annotated) {
+          for (std::size_t plan : program_.plansFor(*step.event)) {
+            const auto* trigger = program_.agent().plans[plan].trigger.literal->as<Literal>();
+            if (trigger && !trigger->annotations.empty()) {
+              unsupported(f.range, "'.abolish' of '" + step.event->signature.str() + "', whose '-" + step.event->signature.name +
+                                       "' plan reads annotations",
+                          "Jason's .abolish events carry none, and this predicate's beliefs store none");
+              break;
+            }
+          }
+        }
+        return;
+      }
       case StepKind::Achieve:
       case StepKind::AchieveAsync:
         if (!literal || !step.event) return;

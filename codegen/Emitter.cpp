@@ -767,6 +767,7 @@ class Emitter {
         return retOutcome(pcPtr, step.next, kContinue);
       }
       case StepKind::Library: {
+        if (step.query) return emitCollect(step, s, pcPtr);
         // uint32_t f(p, args, count, vars, trail): 1 if it held (its outputs bound), else 0.
         Function* f = declare(std::string(step.library->runtime), i32_, {ptr_, ptr_, i32_, ptr_, ptr_});
         b_.CreateStore(u32(0), trailCount(s));
@@ -792,6 +793,13 @@ class Emitter {
         setPc(pcPtr, step.next);
         Function* f = step.kind == StepKind::AddBelief ? rtAdd_ : step.kind == StepKind::RemoveBelief ? rtRemove_ : rtReplace_;
         b_.CreateRet(b_.CreateCall(f, {p, u32(step.id), patternPtr(step.args), u32(step.args.count), s.vars, intention}));
+        return;
+      }
+      case StepKind::Abolish: {
+        // The intention goes on: the removals' events are external.
+        setPc(pcPtr, step.next);
+        Function* abolish = declare("aslc_rt_abolish", i32_, {ptr_, i32_, ptr_, i32_, ptr_});
+        b_.CreateRet(b_.CreateCall(abolish, {p, u32(step.id), patternPtr(step.args), u32(step.args.count), s.vars}));
         return;
       }
       case StepKind::Test:
@@ -843,28 +851,10 @@ class Emitter {
     Value* nextPtr = state;  // the next solution + 1; 0: not started
     Value* countPtr = b_.CreateConstInBoundsGEP1_32(i32_, state, 1, "for.count");
     BasicBlock* collect = block("for.collect");
-    BasicBlock* found = block("for.found");
     BasicBlock* collected = block("for.collected");
     BasicBlock* iterate = block("for.iterate");
     b_.CreateCondBr(b_.CreateICmpNE(b_.CreateLoad(i32_, nextPtr), u32(0)), iterate, collect);
 
-    Goal goal = emitQuery(*step.query, s, found, collected);
-    b_.SetInsertPoint(collect);
-    b_.CreateStore(u32(0), trailCount(s));
-    b_.CreateStore(u32(0), countPtr);
-    if (callsRule(*step.query)) resetSolver(p);
-    unbind(s, step.resetVars);
-    b_.CreateBr(goal.entry);
-
-    b_.SetInsertPoint(found);
-    Value* count = b_.CreateLoad(i32_, countPtr);
-    BasicBlock* room = block("for.room");
-    BasicBlock* full = block("for.full");
-    b_.CreateCondBr(b_.CreateICmpULT(count, u32(loop.capacity)), room, full);
-    b_.SetInsertPoint(full);
-    b_.CreateCall(rtFault_, {p, u32(kFaultTermTooLarge)});
-    b_.CreateRet(u32(kStop));
-    b_.SetInsertPoint(room);
     // A solution: each stored variable's room, one after another.
     auto keep = [&](Value* base, bool toSolution) {
       std::uint32_t at = 0;
@@ -875,9 +865,20 @@ class Emitter {
         at += v.cells;
       }
     };
-    keep(b_.CreateAdd(u32(loop.offset + 1), b_.CreateMul(count, u32(loop.solutionCells))), true);
-    b_.CreateStore(b_.CreateAdd(count, u32(1)), countPtr);
-    b_.CreateBr(goal.retry);
+    b_.SetInsertPoint(collect);
+    b_.CreateStore(u32(0), countPtr);
+    emitAllSolutions(*step.query, s, step.resetVars, collected, [&] {
+      Value* count = b_.CreateLoad(i32_, countPtr);
+      BasicBlock* room = block("for.room");
+      BasicBlock* full = block("for.full");
+      b_.CreateCondBr(b_.CreateICmpULT(count, u32(loop.capacity)), room, full);
+      b_.SetInsertPoint(full);
+      b_.CreateCall(rtFault_, {p, u32(kFaultTermTooLarge)});
+      b_.CreateRet(u32(kStop));
+      b_.SetInsertPoint(room);
+      keep(b_.CreateAdd(u32(loop.offset + 1), b_.CreateMul(count, u32(loop.solutionCells))), true);
+      b_.CreateStore(b_.CreateAdd(count, u32(1)), countPtr);
+    });
 
     b_.SetInsertPoint(collected);
     b_.CreateStore(u32(1), nextPtr);
@@ -896,6 +897,48 @@ class Emitter {
     b_.SetInsertPoint(done);
     b_.CreateStore(u32(0), nextPtr);
     retOutcome(pcPtr, step.onFalse, kContinue);
+  }
+
+  // Every solution of `q`, for a formula that takes them all (a `for`
+  // head, .findall): from the current block, with an empty trail and
+  // solver and `unbound` unbound, `each` emits what a solution does, under
+  // its bindings; the search then retries, and goes to `done` (the query's
+  // bindings undone) when no solution is left.
+  template <class Each>
+  void emitAllSolutions(const Query& q, const Scope& s, const std::vector<std::uint32_t>& unbound, BasicBlock* done,
+                        Each&& each) {
+    BasicBlock* here = b_.GetInsertBlock();
+    BasicBlock* found = block("all.found");
+    Goal goal = emitQuery(q, s, found, done);
+    b_.SetInsertPoint(here);
+    b_.CreateStore(u32(0), trailCount(s));
+    if (callsRule(q)) resetSolver(s.program);
+    unbind(s, unbound);
+    b_.CreateBr(goal.entry);
+    b_.SetInsertPoint(found);
+    each();
+    b_.CreateBr(goal.retry);
+  }
+
+  // .findall, .setof and .count: each solution of the query adds its
+  // instance of the template (.count: nothing but the count) to a bag on
+  // the C stack, from which the runtime then binds the last argument
+  // (rt.h, aslc_bag). `step.args` are the template and the result.
+  void emitCollect(const StepModel& step, const Scope& s, Value* pcPtr) {
+    constexpr std::uint32_t kBagCells = 32;  // ASLC_BAG_CELLS
+    Value* bag = entryAlloca(ArrayType::get(i32_, 2 + 2 * kBagCells), "bag");
+    b_.CreateMemSet(bag, u8(0), 8, MaybeAlign(4));
+    bool counts = step.args.count == 1;
+    Value* instance = counts ? static_cast<Value*>(ConstantPointerNull::get(ptr_)) : patternPtr({step.args.offset, 1});
+    Value* result = patternPtr({step.args.offset + (counts ? 0 : m_.pool[step.args.offset].size), 1});
+    Function* add = declare("aslc_rt_bag_add", i32_, {ptr_, ptr_, ptr_, ptr_});
+    BasicBlock* done = block("bag.done");
+    emitAllSolutions(*step.query, s, {}, done, [&] { failUnless(b_.CreateCall(add, {s.program, instance, s.vars, bag})); });
+    b_.SetInsertPoint(done);
+    b_.CreateStore(u32(0), trailCount(s));
+    Function* bind = declare(std::string(step.library->runtime), i32_, {ptr_, ptr_, ptr_, ptr_, ptr_});
+    failUnless(b_.CreateCall(bind, {s.program, result, bag, s.vars, s.trail}));
+    retOutcome(pcPtr, step.next, kContinue);
   }
 
   void emitAction(const StepModel& step, const Scope& s, Value* pcPtr) {

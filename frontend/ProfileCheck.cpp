@@ -344,6 +344,10 @@ class Checker {
         return false;
       }
     }
+    if (l.functor == ".abolish" && n != 1) {  // a step of its own, one argument in Jason
+      diags_.report(DiagId::WrongArity, l.range, {"internal action", l.functor, "1 argument", std::to_string(n)});
+      return false;
+    }
     const CompiledAction* a = findCompiledAction(l.functor);
     if (!a) return true;
     auto within = [n](std::uint8_t min, std::uint8_t max) { return n >= min && (max == kAnyArgs || n <= max); };

@@ -18,7 +18,7 @@ constexpr LibraryKind F = LibraryKind::Function;
 // the agent's .count), with the arities their checkArity accepts. Sorted by
 // name within each kind.
 constexpr LibraryEntry kEntries[] = {
-    {".abolish", A, S::NotYet},
+    {".abolish", A, S::Compiled},
     {".add_annot", A, S::NotYet},
     {".add_nested_source", A, S::NotYet},
     {".add_plan", A, S::FixedPlans},
@@ -32,7 +32,7 @@ constexpr LibraryEntry kEntries[] = {
     {".clone", A, S::MultiAgent},
     {".concat", A, S::Compiled},
     {".copy_term", A, S::NotYet},
-    {".count", A, S::NotYet},
+    {".count", A, S::Compiled},
     {".create_agent", A, S::MultiAgent},
     {".current_intention", A, S::NotYet},
     {".date", A, S::NotYet},
@@ -55,7 +55,7 @@ constexpr LibraryEntry kEntries[] = {
     {".eval", A, S::NotYet},
     {".fail", A, S::Compiled},
     {".fail_goal", A, S::NotYet},
-    {".findall", A, S::NotYet},
+    {".findall", A, S::Compiled},
     {".foreach", A, S::NotYet},
     {".fork", A, S::NotYet},
     {".get_src_info", A, S::NotYet},
@@ -135,7 +135,7 @@ constexpr LibraryEntry kEntries[] = {
     {".set.to_list", A, S::NotYet},
     {".set.union", A, S::NotYet},
     {".set_random_seed", A, S::NotYet},
-    {".setof", A, S::NotYet},
+    {".setof", A, S::Compiled},
     {".shuffle", A, S::NotYet},
     {".signal", A, S::NotYet},
     {".sort", A, S::Compiled},
@@ -269,14 +269,18 @@ constexpr ActionOutput kPartOfPrevious[] = {{-1, R::Part, -2}};         // .dele
 constexpr ActionOutput kPartOfSecond[] = {{-1, R::Part, 1}};            // .intersection(A, B, R): B's elements
 constexpr ActionOutput kFirstNumber[] = {{0, R::One}};                  // .range(X, S, E)
 constexpr ActionOutput kSublist[] = {{0, R::Part, 1}};                  // .sublist(S, L), .prefix, .suffix
+constexpr ActionOutput kCollected[] = {{2, R::Collected, 0}};           // .findall(T, Q, L), .setof(T, Q, L)
+constexpr ActionOutput kCount[] = {{1, R::One}};                        // .count(Q, N)
 
 // Sorted by name. The arities Jason accepts are in tests/jason/stdlib-actions-args.txt.
 constexpr CompiledAction kCompiled[] = {
     {".atom", 1, 1, 1, 1, "aslc_rt_ia_atom", {}, true},
     {".concat", 0, kAnyArgs, 2, kAnyArgs, "aslc_rt_ia_concat", kJoined, false, -1, 0},
+    {".count", 2, 2, 2, 2, "aslc_rt_bag_count", kCount, false, -1, -1, 0},
     {".delete", 3, 4, 3, 4, "aslc_rt_ia_delete", kPartOfPrevious, false, 0, -2},
     {".difference", 3, 3, 3, 3, "aslc_rt_ia_difference", kPartOfFirst},
     {".empty", 1, 1, 1, 1, "aslc_rt_ia_empty", {}},
+    {".findall", 3, 3, 3, 3, "aslc_rt_bag_list", kCollected, false, -1, -1, 1},
     {".ground", 1, 1, 1, 1, "aslc_rt_ia_ground", {}, true},
     {".intersection", 3, 3, 3, 3, "aslc_rt_ia_intersection", kPartOfSecond},
     {".length", 2, 2, 2, 2, "aslc_rt_ia_length", kNumber},
@@ -290,6 +294,7 @@ constexpr CompiledAction kCompiled[] = {
     {".prefix", 2, 2, 2, 2, "aslc_rt_ia_prefix", kSublist, false, -1, 1},
     {".range", 3, 4, 3, 4, "aslc_rt_ia_range", kFirstNumber},
     {".reverse", 2, 2, 2, 2, "aslc_rt_ia_reverse", kPartOfFirst, false, -1, 0},
+    {".setof", 3, 3, 3, 3, "aslc_rt_bag_set", kCollected, false, -1, -1, 1},
     {".sort", 2, 2, 2, 2, "aslc_rt_ia_sort", kPartOfFirst},
     {".string", 1, 1, 1, 1, "aslc_rt_ia_string", {}, true},
     {".structure", 1, 1, 1, 1, "aslc_rt_ia_structure", {}, true},
@@ -307,6 +312,8 @@ bool CompiledAction::isOutput(std::size_t k, std::size_t count) const {
 }
 
 bool CompiledAction::needsValue(std::size_t k, std::size_t count) const {
+  // A query action reads its query and template under the query's solutions.
+  if (query >= 0) return false;
   return !test && !isOutput(k, count) && (pattern < 0 || argumentAt(pattern, count) != k);
 }
 

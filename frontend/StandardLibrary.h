@@ -95,6 +95,7 @@ enum class ResultCells : std::uint8_t {
   Element,  // an element of the list argument `from`
   Part,     // at most the list argument `from` (reordered, or some of it)
   Joined,   // the list arguments before the last, one after another
+  Collected,  // a list of one instance of argument `from` per solution of the query (.findall, .setof)
 };
 
 // An argument the action may bind, by position; a negative one counts from
@@ -122,6 +123,9 @@ struct CompiledAction {
   // An argument that, given a string, would make a new string (.concat's
   // first, .reverse's): not compiled, strings being the program's constants.
   std::int8_t newString = -1;
+  // An argument compiled as a query, as a context is (.findall's second,
+  // .count's first): the action runs over all its solutions.
+  std::int8_t query = -1;
 
   bool isOutput(std::size_t k, std::size_t count) const;
   // Whether argument k needs a value where the action runs.
@@ -129,7 +133,7 @@ struct CompiledAction {
 };
 
 // The internal actions compiled to runtime calls (not .print, .fail,
-// .stopMAS, which are steps of their own), or null.
+// .stopMAS and .abolish, which are steps of their own), or null.
 const CompiledAction* findCompiledAction(std::string_view name);
 std::span<const CompiledAction> compiledActions();
 

@@ -96,14 +96,18 @@ static bool post_change(const aslc_program *p, const aslc_predicate *d, uint32_t
   return true;
 }
 
-/* Removes belief `index` and posts its -b event (see post_change). */
-static bool remove_posting(const aslc_program *p, const aslc_predicate *d, uint32_t index, uint32_t owner) {
+/* Removes belief `index` and posts its -b event (see post_change);
+ * `bare`: the event carries no annotations (.abolish). */
+static bool remove_posting(const aslc_program *p, const aslc_predicate *d, uint32_t index, uint32_t owner, bool bare) {
   aslc_cell removed[ASLC_SCRATCH_CELLS];
   if (d->cells > ASLC_SCRATCH_CELLS) {
     aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
     return false;
   }
   if (d->cells) __builtin_memcpy(removed, slot(d, index), d->cells * sizeof(aslc_cell));
+  if (bare && (d->flags & ASLC_PREDICATE_ANNOTATED)) {
+    *(aslc_cell *)aslc_rt_skip(removed, d->arity) = (aslc_cell){ASLC_NIL, 0, 1, 0};
+  }
   remove_at(p, d, index);
   return post_change(p, d, d->remove_trigger, removed, owner);
 }
@@ -192,9 +196,31 @@ uint32_t aslc_rt_remove_belief(const aslc_program *p, uint32_t predicate, const 
     if (!aslc_rt_belief_match(p, predicate, i, 0, args, count, vars, &trail)) continue;
     /* Annotated: what the formula names goes; the belief with its last source. */
     if (d->flags & ASLC_PREDICATE_ANNOTATED) return remove_annotations(p, d, i, args, vars, intention);
-    return remove_posting(p, d, i, intention) ? ASLC_SUSPEND : ASLC_STOP;
+    return remove_posting(p, d, i, intention, false) ? ASLC_SUSPEND : ASLC_STOP;
   }
   return ASLC_CONTINUE; /* removing an absent belief is no error */
+}
+
+/* Jason's Agent.abolish: every belief the pattern unifies with (each tried
+ * afresh) goes whole, whatever its sources, in belief-base order; rules
+ * stay. Each removal is an external event, whose literal has lost its
+ * annotations: Jason removes them from the very literal it posts. */
+uint32_t aslc_rt_abolish(const aslc_program *p, uint32_t predicate, const aslc_cell *args, uint32_t count,
+                         aslc_cell *vars) {
+  const aslc_predicate *d = &p->predicates[predicate];
+  aslc_trail trail;
+  trail.count = 0;
+  /* One round per belief held when it starts: a removed one's place is
+   * taken by the next. */
+  uint32_t n = held(d), i = 0;
+  for (uint32_t k = 0; k < n; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_BELIEFS);
+    bool matches = aslc_rt_belief_match(p, predicate, i, 0, args, count, vars, &trail);
+    aslc_rt_undo(vars, &trail, 0);
+    if (!matches) ++i;
+    else if (!remove_posting(p, d, i, ASLC_NONE, true)) return ASLC_STOP;
+  }
+  return ASLC_CONTINUE;
 }
 
 uint32_t aslc_rt_replace_belief(const aslc_program *p, uint32_t predicate, const aslc_cell *args, uint32_t count,
@@ -224,7 +250,7 @@ uint32_t aslc_rt_replace_belief(const aslc_program *p, uint32_t predicate, const
   uint32_t outcome = build(p, d, args, count, vars, built);
   if (outcome != BUILT) return outcome;
   /* The removal half is an external event, as in Jason. */
-  if (held(d) > 0 && !remove_posting(p, d, 0, ASLC_NONE)) return ASLC_STOP;
+  if (held(d) > 0 && !remove_posting(p, d, 0, ASLC_NONE, false)) return ASLC_STOP;
   return add_built(p, d, built, intention);
 }
 
@@ -232,7 +258,7 @@ void aslc_rt_percept(const aslc_program *p, uint32_t predicate, uint32_t present
   const aslc_predicate *d = &p->predicates[predicate];
   bool holding = held(d) > 0;
   if (present && holding && same_args(d, slot(d, 0), args)) return;
-  if (holding && !remove_posting(p, d, 0, ASLC_NONE)) return;
+  if (holding && !remove_posting(p, d, 0, ASLC_NONE, false)) return;
   if (present && insert_front(p, d, args)) post_change(p, d, d->add_trigger, args, ASLC_NONE);
 }
 

@@ -518,6 +518,58 @@ uint32_t aslc_rt_ia_difference(const aslc_program *p, const aslc_cell *args, uin
   return set_operation(p, args, vars, trail, SET_DIFFERENCE);
 }
 
+/* ------------------------------------------------------------- queries */
+
+uint32_t aslc_rt_bag_add(const aslc_program *p, const aslc_cell *term, const aslc_cell *vars, aslc_bag *bag) {
+  bag->count++;
+  if (!term) return 1;
+  int32_t n = aslc_rt_build(p, term, vars, bag->cells + bag->used, ASLC_BAG_CELLS - bag->used);
+  if (n < 0) {
+    /* Jason would list an expression it cannot evaluate as it is. */
+    aslc_rt_fault(p, n == -1 ? ASLC_FAULT_TERM_TOO_LARGE : ASLC_FAULT_UNSUPPORTED);
+    return 0;
+  }
+  bag->used += (uint32_t)n;
+  return 1;
+}
+
+/* The bag's instances, in the order they were added. */
+static uint32_t bag_items(const aslc_bag *bag, const aslc_cell **items) {
+  uint32_t n = 0;
+  for (uint32_t at = 0; at < bag->used; at += bag->cells[at].size) {
+    ASLC_LOOP_CONSTANT(ASLC_BAG_CELLS); /* each instance is a cell at least */
+    items[n++] = bag->cells + at;
+  }
+  return n;
+}
+
+uint32_t aslc_rt_bag_list(const aslc_program *p, const aslc_cell *out, const aslc_bag *bag, aslc_cell *vars,
+                          aslc_trail *trail) {
+  term list;
+  const aslc_cell *items[ASLC_BAG_CELLS];
+  uint32_t n = bag_items(bag, items);
+  return bind_slice(p, out, items, 0, (int32_t)n, list, vars, trail);
+}
+
+/* Jason's TreeSet: sorted, the first of equal instances kept. */
+uint32_t aslc_rt_bag_set(const aslc_program *p, const aslc_cell *out, const aslc_bag *bag, aslc_cell *vars,
+                         aslc_trail *trail) {
+  term list;
+  const aslc_cell *items[ASLC_BAG_CELLS], *set[ASLC_BAG_CELLS];
+  uint32_t n = bag_items(bag, items);
+  int32_t kept = 0;
+  for (uint32_t k = 0; k < n; ++k) {
+    ASLC_LOOP_CONSTANT(ASLC_BAG_CELLS);
+    set_add(p, set, &kept, items[k]);
+  }
+  return bind_slice(p, out, set, 0, kept, list, vars, trail);
+}
+
+uint32_t aslc_rt_bag_count(const aslc_program *p, const aslc_cell *out, const aslc_bag *bag, aslc_cell *vars,
+                           aslc_trail *trail) {
+  return bind_int(p, out, (int32_t)bag->count, vars, trail);
+}
+
 /* ------------------------------------------------------------- type tests */
 
 /* What Jason 3.3.2's Term methods answer (recorded from Jason: conformance

@@ -360,6 +360,33 @@ void aslc_rt_solver_cut(const aslc_program *p, uint32_t mark);
 uint32_t aslc_rt_rule_first(const aslc_program *p, const aslc_cell *call, aslc_cell *vars, aslc_trail *trail);
 uint32_t aslc_rt_rule_next(const aslc_program *p, aslc_cell *vars, aslc_trail *trail);
 
+/* .findall, .setof and .count (library.c): the generated code runs the
+ * query through all its solutions, adding each one's instance of the
+ * template to a bag on the C stack, then binds the last argument from it. */
+#define ASLC_BAG_CELLS 32
+typedef struct aslc_bag {
+  uint32_t count; /* solutions */
+  uint32_t used;  /* cells of the instances, one after another */
+  aslc_cell cells[ASLC_BAG_CELLS];
+} aslc_bag;
+/* Adds the instance of `term` (null: counts the solution only); 0 after a
+ * fault (it does not fit, or its arithmetic failed). */
+uint32_t aslc_rt_bag_add(const aslc_program *p, const aslc_cell *term, const aslc_cell *vars, aslc_bag *bag);
+/* Unify `out` with the instances as a list in order (.findall), sorted in
+ * Jason's order without duplicates (.setof), or with their count (.count). */
+uint32_t aslc_rt_bag_list(const aslc_program *p, const aslc_cell *out, const aslc_bag *bag, aslc_cell *vars,
+                          aslc_trail *trail);
+uint32_t aslc_rt_bag_set(const aslc_program *p, const aslc_cell *out, const aslc_bag *bag, aslc_cell *vars,
+                         aslc_trail *trail);
+uint32_t aslc_rt_bag_count(const aslc_program *p, const aslc_cell *out, const aslc_bag *bag, aslc_cell *vars,
+                           aslc_trail *trail);
+/* .abolish(b(..)[..]): removes every belief of `predicate` the pattern (its
+ * arguments, and annotations it must have, as a query's) unifies with, each
+ * posting its -b event as an external one, without annotations (Jason's
+ * Agent.abolish). An aslc_outcome: CONTINUE, or STOP after a fault. */
+uint32_t aslc_rt_abolish(const aslc_program *p, uint32_t predicate, const aslc_cell *args, uint32_t count,
+                         aslc_cell *vars);
+
 /* ------------------------------------------------------------- step tables */
 
 /* A large agent (codegen/Emitter.cpp) keeps the steps that are one runtime

@@ -98,8 +98,9 @@ TEST(StandardLibrary, StatusesAndReasons) {
 
 // The internal actions compiled to runtime calls are exactly the compiled
 // entries other than .print, .println, .fail and .stopMAS (steps of their
-// own, as are the .drop_all_* actions), .my_name and .log (a unification
-// and a .print: frontend/JasonRewrites.h), and each has Jason's arities as recorded from Jason.
+// own, as are the .drop_all_* actions and .abolish), .my_name and .log (a
+// unification and a .print: frontend/JasonRewrites.h), and each has Jason's
+// arities as recorded from Jason.
 TEST(StandardLibrary, CompiledActionsHaveJasonsArities) {
   std::set<std::string> arities;
   for (const std::string& line : recorded("stdlib-actions-args.txt")) arities.insert(line);
@@ -121,7 +122,7 @@ TEST(StandardLibrary, CompiledActionsHaveJasonsArities) {
     if (e.kind == LibraryKind::InternalAction && e.status == LibraryStatus::Compiled) compiled.insert(std::string(e.name));
   }
   for (const char* step : {".print", ".println", ".fail", ".stopMAS", ".my_name", ".log", ".drop_all_desires", ".drop_all_events",
-                           ".drop_all_intentions"}) {
+                           ".drop_all_intentions", ".abolish"}) {
     compiled.erase(step);
   }
   EXPECT_EQ(calls, compiled);
