@@ -2,6 +2,7 @@
 
 #include "frontend/StandardLibrary.h"
 
+#include <map>
 #include <set>
 
 #include <llvm/IR/Constants.h>
@@ -926,7 +927,10 @@ class Emitter {
   // (rt.h, aslc_bag). `step.args` are the template and the result.
   void emitCollect(const StepModel& step, const Scope& s, Value* pcPtr) {
     constexpr std::uint32_t kBagCells = 32;  // ASLC_BAG_CELLS
-    Value* bag = entryAlloca(ArrayType::get(i32_, 2 + 2 * kBagCells), "bag");
+    // One bag serves every such step of the function (one step runs at a
+    // time): a bag each would make the frame large.
+    Value*& bag = bags_[fn_];
+    if (!bag) bag = entryAlloca(ArrayType::get(i32_, 2 + 2 * kBagCells), "bag");
     b_.CreateMemSet(bag, u8(0), 8, MaybeAlign(4));
     bool counts = step.args.count == 1;
     Value* instance = counts ? static_cast<Value*>(ConstantPointerNull::get(ptr_)) : patternPtr({step.args.offset, 1});
@@ -1183,6 +1187,7 @@ class Emitter {
   GlobalVariable* pool_ = nullptr;
   GlobalVariable* program_ = nullptr;
   Value* sitePtr_ = nullptr;  // in run(): the frame's site field
+  std::map<Function*, Value*> bags_;  // emitCollect's bag, per function
   GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr;
   std::vector<GlobalVariable*> beliefStores_;
   Function *rtInit_, *rtStep_, *rtStats_, *rtUnifyArgs_, *rtUnifyEvent_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,

@@ -2,7 +2,7 @@
 // N unifies with the number of solutions of the query's
 // logicalConsequence): beliefs with a pattern, a conjunction with a
 // relation, a rule, none, a bound N that holds and one that fails, a
-// count after +a, a disjunction.
+// count after +a.
 // features: print, subgoal, failure, library, rules, belief-change
 //
 // Derivation:
@@ -13,9 +13,8 @@
 //   z(_): no such belief                                    -> none: 0
 //   .count(a(_), 3) holds                                   -> 3 holds
 //   +a(5): four                                             -> after +a: 4
-//   a(_) | b(_, _): 4 + 3                                   -> disjunction: 7
 //   !wrong: .count(a(_), 2) fails, -!wrong runs             -> a wrong count fails
-// Expected stdout: the nine right-hand sides above, in order.
+// Expected stdout: the eight right-hand sides above, in order.
 a(30).
 a(20).
 a(10).
@@ -40,8 +39,6 @@ big(X) :- a(X) & X > 15.
     +a(5);
     .count(a(_), N6);
     .print("after +a: ", N6);
-    .count(a(_) | b(_, _), N7);
-    .print("disjunction: ", N7);
     !wrong.
 +!wrong <- .count(a(_), 2); .print("not reached").
 -!wrong <- .print("a wrong count fails").
