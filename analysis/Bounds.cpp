@@ -579,9 +579,9 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
     }
   }
   // A frame also keeps the solutions of its plan's `for` loops, which the
-  // belief bounds bound.
+  // belief bounds bound, and a cell per `.count(Q)` of its body.
   for (const PlanCode& plan : code) {
-    std::size_t cells = widths.frames[plan.planIndex].cells;
+    std::size_t cells = widths.frames[plan.planIndex].cells + countCalls(program.agent().plans[plan.planIndex]).size();
     for (const ForLoop& loop : forLoops(program.agent().plans[plan.planIndex], widths.frames[plan.planIndex], program, b.beliefs)) {
       cells += loop.cells();
     }

@@ -7,6 +7,7 @@
 #include "analysis/Annotations.h"
 #include "analysis/Rules.h"
 #include "frontend/AstWalk.h"
+#include "frontend/StandardLibrary.h"
 
 namespace aslc::analysis {
 
@@ -106,6 +107,46 @@ void outsideLoops(const Body& body, Fn&& fn) {
 }
 
 }  // namespace
+
+namespace {
+
+void collectCounts(const Term& t, std::vector<const Literal*>& out) {
+  if (const auto* l = t.as<Literal>()) {
+    if (l->functor == ".count" && l->args.size() == 1 && calledFunction(t)) {
+      out.push_back(l);
+      return;
+    }
+    for (const TermPtr& a : l->args) collectCounts(*a, out);
+  } else if (const auto* list = t.as<List>()) {
+    for (const TermPtr& e : list->elements) collectCounts(*e, out);
+    if (list->tail) collectCounts(*list->tail, out);
+  } else if (const auto* b = t.as<Binary>()) {
+    collectCounts(*b->lhs, out);
+    collectCounts(*b->rhs, out);
+  } else if (const auto* u = t.as<Unary>()) {
+    collectCounts(*u->operand, out);
+  }
+}
+
+}  // namespace
+
+std::vector<const Literal*> countCalls(const Term& term) {
+  std::vector<const Literal*> out;
+  collectCounts(term, out);
+  return out;
+}
+
+std::vector<const Literal*> countCalls(const Plan& plan) {
+  std::vector<const Literal*> out;
+  if (!plan.body) return out;
+  forEachFormula(*plan.body, [&](const Formula& f) {
+    if (f.term) collectCounts(*f.term, out);
+    for (const ConditionalBody& branch : f.branches) {
+      if (branch.condition) collectCounts(*branch.condition, out);
+    }
+  });
+  return out;
+}
 
 std::optional<std::uint64_t> querySolutions(const Term& query, const Program& program,
                                             const std::vector<BeliefBound>& beliefs) {

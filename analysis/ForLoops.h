@@ -35,6 +35,13 @@ struct ForLoop {
 std::optional<std::uint64_t> querySolutions(const ast::Term& query, const Program& program,
                                             const std::vector<BeliefBound>& beliefs);
 
+// The calls of the function `.count(Q)` in `term` (Q a query, as in a
+// context), outermost first. In a plan body each is searched when its
+// formula runs, into a frame cell of its own after the loops' (one per
+// call of the body: countCalls).
+std::vector<const ast::Literal*> countCalls(const ast::Term& term);
+std::vector<const ast::Literal*> countCalls(const ast::Plan& plan);
+
 // The plan's loops in source order; the first starts after the variables
 // of `frame` (the plan's layout, whose rooms the solutions keep).
 std::vector<ForLoop> forLoops(const ast::Plan& plan, const FrameLayout& frame, const Program& program,

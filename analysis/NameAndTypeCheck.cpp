@@ -636,6 +636,12 @@ class Checker {
   // A function call: its arguments must be bound, as an operator's are, and
   // of the kinds it takes; its result is a number.
   Typed functionCall(const Literal& l, Env& env) {
+    if (l.functor == ".count" && l.arity() == 1) {
+      // A query, as in a context: its bindings are its own.
+      Env inside = env;
+      condition(*l.args[0], inside);
+      return {Type::Int, {}, {}};
+    }
     const CompiledFunction* f = compiledFunction(l.functor, l.arity());
     std::string what = "the function '" + l.functor + "'";
     std::vector<Typed> args;

@@ -5,6 +5,7 @@
 #include <set>
 #include <utility>
 
+#include "analysis/ForLoops.h"
 #include "frontend/AstWalk.h"
 #include "frontend/StandardLibrary.h"
 #include "support/StableSort.h"
@@ -181,6 +182,14 @@ void forEachQuery(const Body& body, Fn&& fn) {
     const CompiledAction* action = call && call->isInternalAction() ? findCompiledAction(call->functor) : nullptr;
     if (action && action->query >= 0 && call->args.size() > static_cast<std::size_t>(action->query)) {
       fn(*call->args[argumentAt(action->query, call->args.size())]);
+    }
+    // The queries of the function .count(Q), searched where the formula runs.
+    auto counted = [&](const Term& t) {
+      for (const Literal* count : countCalls(t)) fn(*count->args[0]);
+    };
+    if (f.term) counted(*f.term);
+    for (const ConditionalBody& branch : f.branches) {
+      if (branch.condition) counted(*branch.condition);
     }
     for (const ConditionalBody& branch : f.branches) {
       if (branch.condition) fn(*branch.condition);

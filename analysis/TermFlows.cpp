@@ -1,5 +1,6 @@
 #include "analysis/TermFlows.h"
 
+#include "analysis/ForLoops.h"
 #include "analysis/Rules.h"
 #include "frontend/AstWalk.h"
 #include "frontend/StandardLibrary.h"
@@ -141,6 +142,7 @@ class Collector : public BindingVisitor {
 
   void condition(const Term& t, const Names& bound) override {
     conditionParts(t, bound);
+    counted(t, bound);
     see(t);
   }
 
@@ -148,12 +150,18 @@ class Collector : public BindingVisitor {
     const Term* t = f.term.get();
     if (!t) return;
     formulaUses(f, t, bound);
+    counted(*t, bound);
     see(*t);
   }
 
  private:
   void see(const Term& t) {
     forEachVariable(t, [&](const std::string& name, SourceRange) { seen_.insert(name); });
+  }
+
+  // The queries of the function .count(Q) in `t`, solved as contexts are.
+  void counted(const Term& t, const Names& bound) {
+    for (const Literal* count : countCalls(t)) conditionParts(*count->args[0], bound);
   }
 
   void conditionParts(const Term& t, const Names& bound) {

@@ -225,6 +225,8 @@ class Lowerer {
         // `~f(x)` has the functor `~f` and `ns::f(x)` the functor `ns::f`: each
         // prints as Jason prints it and unifies only with itself, as a
         // separate predicate.
+        // .count(Q): the count its step wrote to the call's frame cell.
+        if (auto count = countCells_.find(&l); count != countCells_.end()) return finish(kVar, 0, count->second);
         if (const LibraryEntry* called = calledFunction(l)) {
           // A function call: its arguments, evaluated where the call is (the
           // profile check reported those not compiled).
@@ -548,6 +550,8 @@ class Lowerer {
     m.atomic = analysis::isAtomic(plan);
     loops_ = analysis::forLoops(plan, layout, program_, bounds_.beliefs);
     for (const analysis::ForLoop& loop : loops_) m.loopCells += loop.cells();
+    countCells_.clear();
+    for (const Literal* count : analysis::countCalls(plan)) countCells_[count] = m.variables + m.loopCells++;
     if (!kindOf(key)) unsupported(plan.trigger.range, "this trigger", "the profile check rejects it");
     if (const auto* l = plan.trigger.literal->as<Literal>()) {
       bool belief = key.type == TriggerType::Belief;
@@ -585,6 +589,7 @@ class Lowerer {
   void lowerStep(const analysis::Step& step, StepModel& s, const Variables& vars, Resolve& resolve) {
     const Formula& f = *step.formula;
     const auto* literal = f.term ? f.term->as<Literal>() : nullptr;
+    if (step.kind != StepKind::Branch && f.term) addCounts(*f.term, s, vars);
     auto beliefTarget = [&]() {
       s.id = predicate(step.event->signature);
       s.args = beliefArgs(*literal, &vars, step.kind == StepKind::RemoveBelief ? BeliefUse::Remove : BeliefUse::Write);
@@ -693,6 +698,7 @@ class Lowerer {
           }
         }
         if (!condition) return;
+        addCounts(*condition, s, vars);
         s.query = query(*condition, vars);
         if (f.kind == FormulaKind::While) {
           std::set<std::uint32_t> local;
@@ -713,6 +719,27 @@ class Lowerer {
         s.onFalse = resolve(step.targets[1]);
         return;
       }
+    }
+  }
+
+  // The step's .count(Q) calls, taken before it runs: a variable of Q that
+  // the rest of the formula binds first (`b(X) & .count(c(X)) > 0`) would
+  // still be unbound then, where Jason counts under its binding.
+  void addCounts(const Term& evaluated, StepModel& s, const Variables& vars) {
+    auto uses = [](const Term& t) {
+      std::map<std::string, unsigned> n;
+      forEachVariable(t, [&](const std::string& name, SourceRange) { ++n[name]; });
+      return n;
+    };
+    std::map<std::string, unsigned> all = uses(evaluated);
+    for (const Literal* count : analysis::countCalls(evaluated)) {
+      for (const auto& [name, n] : uses(*count)) {
+        if (all.at(name) > n && firstUse_.at(name) >= evaluated.range.begin) {
+          unsupported(count->range, "'.count' of a query that shares '" + name + "' with the rest of its formula",
+                      "the count is taken before the formula runs, where '" + name + "' is not bound yet");
+        }
+      }
+      s.counts.push_back({query(*count->args[0], vars), countCells_.at(count)});
     }
   }
 
@@ -787,6 +814,7 @@ class Lowerer {
   analysis::BeliefOrder order_ = analysis::beliefOrder(program_.agent());
   std::map<std::string, std::uint32_t> firstUse_;  // the plan's variables: where each first occurs
   std::vector<analysis::ForLoop> loops_;           // the plan's `for` loops
+  std::map<const Literal*, std::uint32_t> countCells_;  // the plan's .count(Q) calls: their frame cells
   std::map<Signature, unsigned> annotated_;        // predicates whose beliefs store annotations
   std::set<Signature> changedByBody_;              // predicates a plan body adds or removes
 };

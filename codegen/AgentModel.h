@@ -133,6 +133,14 @@ struct StepModel {
   // A `for` head resets the loop's variables before each iteration too.
   std::vector<std::uint32_t> resetVars;
   std::optional<LoopModel> loop;  // a `for` head
+  // The calls of the function .count(Q) the step evaluates: each query is
+  // searched when the step runs, before anything else, and its count
+  // written (an int) to its frame cell, which the step's patterns read.
+  struct Count {
+    std::unique_ptr<Query> query;
+    std::uint32_t cell;
+  };
+  std::vector<Count> counts;
 };
 
 struct PlanModel {
@@ -141,7 +149,7 @@ struct PlanModel {
   std::optional<std::uint32_t> annotatedPredicate;  // with them, its predicate
   std::unique_ptr<Query> context;  // null: none
   unsigned variables = 0;
-  unsigned loopCells = 0;  // after the variables: the `for` loops' solutions
+  unsigned loopCells = 0;  // after the variables: the `for` loops' solutions, then a cell per .count(Q)
   std::vector<StepModel> steps;
   bool atomic = false;  // `@l[atomic]` (analysis::PlanCode::atomic)
 };

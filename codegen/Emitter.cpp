@@ -567,7 +567,7 @@ class Emitter {
   // How the table runs a step: kCompiled for one that needs code (or
   // without tables).
   TableOp tableOp(const StepModel& step) const {
-    if (!tables_) return kCompiled;
+    if (!tables_ || !step.counts.empty()) return kCompiled;
     switch (step.kind) {
       case StepKind::Print: return kPrint;
       case StepKind::Fail: return kFailStep;
@@ -753,6 +753,7 @@ class Emitter {
 
   void emitStep(const StepModel& step, const Scope& s, Value* intention, Value* pcPtr) {
     Value* p = s.program;
+    for (const StepModel::Count& count : step.counts) emitCount(count, s);
     switch (step.kind) {
       case StepKind::Print:
         b_.CreateCall(rtPrint_, {p, patternPtr(step.args), u32(step.args.count), s.vars});
@@ -943,6 +944,19 @@ class Emitter {
     Function* bind = declare(std::string(step.library->runtime), i32_, {ptr_, ptr_, ptr_, ptr_, ptr_});
     failUnless(b_.CreateCall(bind, {s.program, result, bag, s.vars, s.trail}));
     retOutcome(pcPtr, step.next, kContinue);
+  }
+
+  // The function .count(Q) where its step runs: the solutions of Q,
+  // counted, as an int in the call's frame cell.
+  void emitCount(const StepModel::Count& count, const Scope& s) {
+    Value* n = entryAlloca(i32_, "count");
+    b_.CreateStore(u32(0), n);
+    BasicBlock* done = block("count.done");
+    emitAllSolutions(*count.query, s, {}, done, [&] { b_.CreateStore(b_.CreateAdd(b_.CreateLoad(i32_, n), u32(1)), n); });
+    b_.SetInsertPoint(done);
+    Value* cell = cellAt(s, u32(count.cell));
+    b_.CreateStore(ConstantStruct::get(cell_, {ConstantInt::get(i8_, kInt), ConstantInt::get(i8_, 0), u16(1), u32(0)}), cell);
+    b_.CreateStore(b_.CreateLoad(i32_, n), b_.CreateStructGEP(cell_, cell, 3));
   }
 
   void emitAction(const StepModel& step, const Scope& s, Value* pcPtr) {

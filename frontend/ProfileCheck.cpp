@@ -99,7 +99,11 @@ class Checker {
     if (p.goalCondition) {
       unsupported(p.goalCondition->range, "a goal condition '<: ...' (Jason-ER)", kNotYet);
     }
-    if (p.body) body(*p.body);
+    if (p.body) {
+      inBody_ = true;
+      body(*p.body);
+      inBody_ = false;
+    }
     if (!p.subPlans.empty()) {
       unsupported(p.subPlans.front().range.to(p.subPlans.back().range), "sub-plans '{ ... }' after a plan (Jason-ER)",
                   kNotYet);
@@ -273,6 +277,10 @@ class Checker {
         } else if (f->status != LibraryStatus::Compiled) {
           diags_.report(DiagId::UnsupportedFunction, l.functorRange,
                         {l.functor + "/" + std::to_string(l.arity()), std::string(reasonFor(*f))});
+        } else if (l.functor == ".count" && !inBody_) {
+          // Searched where its formula runs, a step of a plan body.
+          diags_.report(DiagId::UnsupportedFunction, l.functorRange,
+                        {l.functor + "/1", "outside plan bodies (a context, a rule) the query it counts is not compiled yet"});
         } else {
           listArgument(l);
         }
@@ -344,9 +352,17 @@ class Checker {
         return false;
       }
     }
-    if (l.functor == ".abolish" && n != 1) {  // a step of its own, one argument in Jason
-      diags_.report(DiagId::WrongArity, l.range, {"internal action", l.functor, "1 argument", std::to_string(n)});
-      return false;
+    if (l.functor == ".abolish") {  // a step of its own, one argument in Jason
+      if (n != 1) {
+        diags_.report(DiagId::WrongArity, l.range, {"internal action", l.functor, "1 argument", std::to_string(n)});
+        return false;
+      }
+      const auto* pattern = l.args[0]->as<Literal>();
+      if (!pattern || pattern->functorKind == FunctorKind::Variable) {
+        unsupported(l.args[0]->range, "'.abolish' of a belief given by a variable",
+                    "beliefs must name a fixed predicate so that the plan library can be analysed");
+        return false;
+      }
     }
     const CompiledAction* a = findCompiledAction(l.functor);
     if (!a) return true;
@@ -371,6 +387,7 @@ class Checker {
 
   const SourceManager& sources_;
   DiagnosticEngine& diags_;
+  bool inBody_ = false;  // in a plan body (its formulas and conditions)
 };
 
 }  // namespace

@@ -156,7 +156,7 @@ constexpr LibraryEntry kEntries[] = {
     {".verbose", A, S::NoHost},
     {".version", A, S::NotYet},
     {".wait", A, S::NotYet},
-    {".count", F, S::NotYet, 1, 1, "it evaluates a query as a number, which is not compiled yet"},
+    {".count", F, S::Compiled, 1, 1},  // in plan bodies: frontend/ProfileCheck.cpp
     {".length", F, S::Compiled, 1, 1},
     {"math.abs", F, S::Compiled, 1, 1},
     {"math.acos", F, S::Compiled, 1, 1},

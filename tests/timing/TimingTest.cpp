@@ -253,6 +253,22 @@ TEST(Latency, MarkedRecursionIsBounded) {
   EXPECT_NE(error.find("recursion has no bound: "), std::string::npos) << error;
 }
 
+// Each call, in an agent of its own (`before`, the call, `after`), has a
+// latency bound.
+template <std::size_t N>
+void expectEachBounded(const std::string& name, const std::string& before, const char* const (&calls)[N],
+                       const std::string& after) {
+  fs::path dir = fs::temp_directory_path() / ("aslc-timing-" + name + "-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  for (const char* call : calls) {
+    fs::path agent = dir / "agent.asl";
+    std::ofstream(agent) << before << call << after;
+    std::string error;
+    EXPECT_TRUE(fileLatency(agent.string(), true, error)) << call << ": " << error;
+  }
+  fs::remove_all(dir);
+}
+
 // Every internal action on lists and terms (runtime/src/library.c) is
 // bounded, one agent each, in an agent without strings: there LLVM once
 // dropped the string case of the term order (aslc_rt_compare) as
@@ -267,15 +283,16 @@ TEST(Latency, EveryLibraryActionIsBounded) {
       ".range(X, 1, 3); .range(2, 1, 3, 1); .print(X)", ".sublist(S, L); .print(S)", ".prefix(S, L); .print(S)",
       ".suffix(S, L); .print(S)", ".union(L, L, S); .print(S)", ".intersection(L, L, S); .print(S)",
       ".difference(L, L, S); .print(S)"};
-  fs::path dir = fs::temp_directory_path() / ("aslc-timing-library-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  for (const char* call : calls) {
-    fs::path agent = dir / "agent.asl";
-    std::ofstream(agent) << "!go.\n+!go <- L = [a, b, f(c), 1]; " << call << ".\n";
-    std::string error;
-    EXPECT_TRUE(fileLatency(agent.string(), true, error)) << call << ": " << error;
-  }
-  fs::remove_all(dir);
+  expectEachBounded("library", "!go.\n+!go <- L = [a, b, f(c), 1]; ", calls, ".\n");
+}
+
+// The queries of the belief base: .findall, .setof and .count over beliefs
+// and a rule, and .abolish with a -b plan.
+TEST(Latency, EveryQueryActionIsBounded) {
+  const char* calls[] = {".findall(X, b(X), L); .print(L)", ".setof(X, b(X) & X > 1, L); .print(L)",
+                         ".count(r(_), N); .print(N)", ".findall(f(X), r(X) & not b(3), L); .print(L)",
+                         ".abolish(b(_)); .print(done)"};
+  expectEachBounded("queries", "b(1).\nb(2).\nr(X) :- b(X).\n!go.\n+!go <- ", calls, ".\n-b(X) <- .print(X).\n");
 }
 
 // The same in an annotated agent without strings: merging annotations

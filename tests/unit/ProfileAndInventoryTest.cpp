@@ -47,7 +47,8 @@ TEST(ProfileCheck, SupportedList) {
                                                  ".drop_all_desires", ".drop_all_events", ".drop_all_intentions", ".empty", ".ground", ".length", ".list", ".literal", ".max", ".member",
                                                  ".log", ".min", ".my_name", ".nth", ".number", ".reverse", ".sort", ".string", ".structure",
                                              ".range", ".sublist", ".prefix", ".suffix", ".difference",
-                                             ".intersection", ".union"}));
+                                             ".intersection", ".union", ".my_name", ".findall", ".setof", ".count",
+                                             ".abolish"}));
 }
 
 // A plain agent with beliefs, rules, goals and control flow passes.

@@ -73,18 +73,18 @@ TEST(StandardLibrary, StatusesAndReasons) {
     }
   }
   // Both internal actions and functions (.length is both).
-  EXPECT_EQ(compiled, (std::set<std::string>{".print", ".println", ".fail", ".stopMAS", ".atom", ".concat", ".delete",
-                                             ".difference", ".drop_all_desires", ".drop_all_events", ".drop_all_intentions", ".empty", ".ground", ".intersection", ".length", ".list",
+  EXPECT_EQ(compiled, (std::set<std::string>{".print", ".println", ".fail", ".stopMAS", ".abolish", ".atom", ".concat", ".count", ".delete",
+                                             ".difference", ".drop_all_desires", ".drop_all_events", ".drop_all_intentions", ".empty", ".findall", ".ground", ".intersection", ".length", ".list",
                                              ".literal", ".log", ".max", ".member", ".min", ".my_name", ".nth", ".number", ".prefix",
-                                             ".range", ".reverse", ".sort", ".string", ".structure", ".sublist",
+                                             ".range", ".reverse", ".setof", ".sort", ".string", ".structure", ".sublist",
                                              ".suffix", ".union", "math.abs", "math.acos", "math.asin", "math.atan",
                                              "math.average", "math.ceil", "math.cos", "math.e", "math.floor",
                                              "math.log", "math.max", "math.mean", "math.median", "math.min",
                                              "math.pi", "math.round", "math.sin", "math.sqrt", "math.std_dev",
                                              "math.sum", "math.tan"}));
   // The functions left say why.
-  for (const char* f : {".count", "math.random", "system.time"}) {
-    const LibraryEntry* e = findFunction(f, f == std::string("math.random") ? 0 : f[0] == '.' ? 1 : 0);
+  for (const char* f : {"math.random", "system.time"}) {
+    const LibraryEntry* e = findFunction(f, 0);
     ASSERT_NE(e, nullptr) << f;
     EXPECT_EQ(e->status, LibraryStatus::NotYet) << f;
     EXPECT_FALSE(e->why.empty()) << f;
@@ -139,6 +139,7 @@ TEST(StandardLibrary, NoStandardInternalActionIsUnknown) {
     // A compiled runtime call takes its own arity (others are wrong-arity errors).
     std::string args = "(x, y)";
     if (action.starts_with(".drop_all_")) args = "";  // no argument
+    if (action == ".abolish") args = "(x)";         // a step of its own, one argument
     if (const CompiledAction* a = findCompiledAction(action)) {
       args = "(x";
       for (unsigned k = 1; k < a->minArgs; ++k) args += ", x";
@@ -162,6 +163,7 @@ TEST(StandardLibrary, NoStandardInternalActionIsUnknown) {
 TEST(StandardLibrary, EveryCompiledFunctionHasARuntimeFunction) {
   for (const LibraryEntry& e : standardLibrary()) {
     if (e.kind != LibraryKind::Function || e.status != LibraryStatus::Compiled) continue;
+    if (e.name == ".count") continue;  // a query, which generated code searches (codegen/Emitter.cpp, emitCount)
     for (unsigned a = e.minArity; a <= e.maxArity; ++a) EXPECT_NE(compiledFunction(e.name, a), nullptr) << e.name << "/" << a;
   }
   std::span<const CompiledFunction> all = compiledFunctions();
@@ -206,6 +208,8 @@ TEST(StandardLibrary, NoFunctionPassesUnevaluated) {
                                       "+!g : X = " + call + " <- true.\n", "r(X) :- X > " + call + ".\n",
                                       "+!g <- X = [1, " + call + "].\n"}) {
       bool compiled = findFunction(f.substr(0, slash), arity)->status == LibraryStatus::Compiled;
+      // .count(Q) is compiled in plan bodies only.
+      if (f == ".count/1" && source.rfind("+!g <-", 0) != 0) compiled = false;
       EXPECT_EQ(profileOf(source), compiled ? std::vector<DiagId>{} : std::vector<DiagId>{DiagId::UnsupportedFunction})
           << source;
     }

@@ -72,7 +72,7 @@ count(0).
 // expected-error@-2:40 {{arithmetic function 'math.random/1' is not supported}}
 // expected-error@-3:62 {{arithmetic function 'system.time/0' is not supported by the embedded profile: the runtime has no clock yet}}
 +!fn2 : count(N) & N < .count(count(_)) & math.sum([N * 2, 1]) > math.max([1, -N]) <- true.
-// expected-error@-1:24 {{arithmetic function '.count/1' is not supported by the embedded profile: it evaluates a query as a number}}
+// expected-error@-1:24 {{arithmetic function '.count/1' is not supported by the embedded profile: outside plan bodies (a context, a rule) the query it counts is not compiled yet}}
 // expected-error@-2:53 {{an expression in the list given to 'math.sum' is not supported by the embedded profile: its elements are not evaluated one by one yet}}
 // expected-error@-3:79 {{an expression in the list given to 'math.max' is not supported}}
 +!fn3 <- X = ~math.abs(-1); .print(X, math.sqrt(4)[exact]).
