@@ -1,5 +1,6 @@
 #include "analysis/TermFlows.h"
 
+#include "analysis/ForLoops.h"
 #include "analysis/Rules.h"
 #include "frontend/AstWalk.h"
 #include "frontend/StandardLibrary.h"
@@ -141,6 +142,7 @@ class Collector : public BindingVisitor {
 
   void condition(const Term& t, const Names& bound) override {
     conditionParts(t, bound);
+    counted(t, bound);
     see(t);
   }
 
@@ -148,12 +150,18 @@ class Collector : public BindingVisitor {
     const Term* t = f.term.get();
     if (!t) return;
     formulaUses(f, t, bound);
+    counted(*t, bound);
     see(*t);
   }
 
  private:
   void see(const Term& t) {
     forEachVariable(t, [&](const std::string& name, SourceRange) { seen_.insert(name); });
+  }
+
+  // The queries of the function .count(Q) in `t`, solved as contexts are.
+  void counted(const Term& t, const Names& bound) {
+    for (const Literal* count : countCalls(t)) conditionParts(*count->args[0], bound);
   }
 
   void conditionParts(const Term& t, const Names& bound) {
@@ -211,8 +219,17 @@ class Collector : public BindingVisitor {
       case FormulaKind::Constraint: conditionParts(*t, bound); return;
       case FormulaKind::Action:
         if (const auto* l = t->as<Literal>(); l && l->isInternalAction()) {
-          for (const TermPtr& a : l->args) printed.push_back({a.get(), plan_});
-          if (findCompiledAction(l->functor)) libraryCalls.push_back({l, plan_, restrictedTo(bound, *l)});
+          const CompiledAction* a = findCompiledAction(l->functor);
+          if (l->functor == ".abolish" && l->args.size() == 1) {
+            use(Flow::Belief, *l->args[0], false, bound, true);  // a pattern, as -b's
+            return;
+          }
+          for (std::size_t k = 0; k < l->args.size(); ++k) {
+            // A query is solved as a context is: its literals meet the beliefs.
+            if (a && a->query >= 0 && argumentAt(a->query, l->args.size()) == k) conditionParts(*l->args[k], bound);
+            else printed.push_back({l->args[k].get(), plan_});
+          }
+          if (a) libraryCalls.push_back({l, plan_, restrictedTo(bound, *l)});
         }
         return;
       default: return;

@@ -225,6 +225,8 @@ class Lowerer {
         // `~f(x)` has the functor `~f` and `ns::f(x)` the functor `ns::f`: each
         // prints as Jason prints it and unifies only with itself, as a
         // separate predicate.
+        // .count(Q): the count its step wrote to the call's frame cell.
+        if (auto count = countCells_.find(&l); count != countCells_.end()) return finish(kVar, 0, count->second);
         if (const LibraryEntry* called = calledFunction(l)) {
           // A function call: its arguments, evaluated where the call is (the
           // profile check reported those not compiled).
@@ -548,6 +550,8 @@ class Lowerer {
     m.atomic = analysis::isAtomic(plan);
     loops_ = analysis::forLoops(plan, layout, program_, bounds_.beliefs);
     for (const analysis::ForLoop& loop : loops_) m.loopCells += loop.cells();
+    countCells_.clear();
+    for (const Literal* count : analysis::countCalls(plan)) countCells_[count] = m.variables + m.loopCells++;
     if (!kindOf(key)) unsupported(plan.trigger.range, "this trigger", "the profile check rejects it");
     if (const auto* l = plan.trigger.literal->as<Literal>()) {
       bool belief = key.type == TriggerType::Belief;
@@ -585,6 +589,7 @@ class Lowerer {
   void lowerStep(const analysis::Step& step, StepModel& s, const Variables& vars, Resolve& resolve) {
     const Formula& f = *step.formula;
     const auto* literal = f.term ? f.term->as<Literal>() : nullptr;
+    if (step.kind != StepKind::Branch && f.term) addCounts(*f.term, s, vars);
     auto beliefTarget = [&]() {
       s.id = predicate(step.event->signature);
       s.args = beliefArgs(*literal, &vars, step.kind == StepKind::RemoveBelief ? BeliefUse::Remove : BeliefUse::Write);
@@ -615,10 +620,48 @@ class Lowerer {
         return;
       }
       case StepKind::Constraint: s.args = pattern(*f.term, &vars); return;
-      case StepKind::Library:
+      case StepKind::Library: {
         s.library = findCompiledAction(literal->functor);
-        s.args = pattern(literal->args, &vars);
+        if (s.library->query < 0) {
+          s.args = pattern(literal->args, &vars);
+          return;
+        }
+        // The query is searched as a context is; the other arguments (the
+        // template, the result) are patterns one after another.
+        std::size_t q = argumentAt(s.library->query, literal->args.size());
+        s.query = query(*literal->args[q], vars);
+        s.args = {static_cast<std::uint32_t>(model_.pool.size()), 0};
+        for (std::size_t k = 0; k < literal->args.size(); ++k) {
+          if (k == q) continue;
+          encode(*literal->args[k], &vars, model_.pool);
+          s.args.count++;
+        }
         return;
+      }
+      case StepKind::Abolish: {
+        const auto* pattern = literal->args[0]->as<Literal>();
+        if (!step.event || !pattern) {
+          unsupported(f.range, "'.abolish' of a variable", "goals and beliefs must name a fixed predicate so that the plan library can be analysed");
+          return;
+        }
+        s.id = predicate(step.event->signature);
+        s.args = beliefArgs(*pattern, &vars, BeliefUse::Query);
+        changedByBody_.insert(step.event->signature);
+        // Jason's events carry no annotations; a predicate that stores none
+        // would give them its implied source.
+        if (!model_.predicates[s.id].annotated) {
+          for (std::size_t plan : program_.plansFor(*step.event)) {
+            const auto* trigger = program_.agent().plans[plan].trigger.literal->as<Literal>();
+            if (trigger && !trigger->annotations.empty()) {
+              unsupported(f.range, "'.abolish' of '" + step.event->signature.str() + "', whose '-" + step.event->signature.name +
+                                       "' plan reads annotations",
+                          "Jason's .abolish events carry none, and this predicate's beliefs store none");
+              break;
+            }
+          }
+        }
+        return;
+      }
       case StepKind::Achieve:
       case StepKind::AchieveAsync:
         if (!literal || !step.event) return;
@@ -655,6 +698,7 @@ class Lowerer {
           }
         }
         if (!condition) return;
+        addCounts(*condition, s, vars);
         s.query = query(*condition, vars);
         if (f.kind == FormulaKind::While) {
           std::set<std::uint32_t> local;
@@ -675,6 +719,27 @@ class Lowerer {
         s.onFalse = resolve(step.targets[1]);
         return;
       }
+    }
+  }
+
+  // The step's .count(Q) calls, taken before it runs: a variable of Q that
+  // the rest of the formula binds first (`b(X) & .count(c(X)) > 0`) would
+  // still be unbound then, where Jason counts under its binding.
+  void addCounts(const Term& evaluated, StepModel& s, const Variables& vars) {
+    auto uses = [](const Term& t) {
+      std::map<std::string, unsigned> n;
+      forEachVariable(t, [&](const std::string& name, SourceRange) { ++n[name]; });
+      return n;
+    };
+    std::map<std::string, unsigned> all = uses(evaluated);
+    for (const Literal* count : analysis::countCalls(evaluated)) {
+      for (const auto& [name, n] : uses(*count)) {
+        if (all.at(name) > n && firstUse_.at(name) >= evaluated.range.begin) {
+          unsupported(count->range, "'.count' of a query that shares '" + name + "' with the rest of its formula",
+                      "the count is taken before the formula runs, where '" + name + "' is not bound yet");
+        }
+      }
+      s.counts.push_back({query(*count->args[0], vars), countCells_.at(count)});
     }
   }
 
@@ -749,6 +814,7 @@ class Lowerer {
   analysis::BeliefOrder order_ = analysis::beliefOrder(program_.agent());
   std::map<std::string, std::uint32_t> firstUse_;  // the plan's variables: where each first occurs
   std::vector<analysis::ForLoop> loops_;           // the plan's `for` loops
+  std::map<const Literal*, std::uint32_t> countCells_;  // the plan's .count(Q) calls: their frame cells
   std::map<Signature, unsigned> annotated_;        // predicates whose beliefs store annotations
   std::set<Signature> changedByBody_;              // predicates a plan body adds or removes
 };
