@@ -15,6 +15,22 @@ void addVariables(const Term& t, Names& into) {
   forEachVariable(t, [&](const std::string& name, SourceRange) { into.insert(name); });
 }
 
+// A compiled internal action that held (frontend/StandardLibrary.h) has
+// bound its outputs to ground values, and a variable it read whole had a
+// value (`.length(L, N)` fails for an unbound L); a term it read may still
+// have unbound variables inside (`.list([X])` holds), except in .ground,
+// and a pattern it matched binds nothing (.delete's first argument).
+void boundByLibraryCall(const Literal& l, Names& bound) {
+  const CompiledAction* a = findCompiledAction(l.functor);
+  if (!a) return;
+  std::size_t n = l.args.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Term& arg = *l.args[k];
+    bool read = a->test || a->needsValue(k, n);
+    if (a->isOutput(k, n) || (read && arg.as<Variable>()) || l.functor == ".ground") addVariables(arg, bound);
+  }
+}
+
 class Walker {
  public:
   Walker(GoalBindings goals, BindingVisitor& visitor) : goals_(goals), visitor_(visitor) {}
@@ -61,22 +77,7 @@ class Walker {
         addVariables(*f.term, bound);
         return;
       case FormulaKind::Action:
-        // A compiled internal action that held (frontend/StandardLibrary.h)
-        // has bound its outputs to ground values, and a variable it read
-        // whole had a value (`.length(L, N)` fails for an unbound L); a
-        // term it read may still have unbound variables inside
-        // (`.list([X])` holds), except in .ground, and a pattern it matched
-        // binds nothing (.delete's first argument).
-        if (const auto* l = f.term->as<Literal>(); l && l->isInternalAction()) {
-          const CompiledAction* a = findCompiledAction(l->functor);
-          if (!a) return;
-          std::size_t n = l->args.size();
-          for (std::size_t k = 0; k < n; ++k) {
-            const Term& arg = *l->args[k];
-            bool read = a->test || a->needsValue(k, n);
-            if (a->isOutput(k, n) || (read && arg.as<Variable>()) || l->functor == ".ground") addVariables(arg, bound);
-          }
-        }
+        if (const auto* l = f.term->as<Literal>(); l && l->isInternalAction()) boundByLibraryCall(*l, bound);
         return;
       default: return;  // actions, .print, !!g, belief additions, and -b (which may find nothing) bind nothing
     }
@@ -150,7 +151,9 @@ void boundByContext(const Term& context, Names& bound) {
     return;
   }
   bool relation = b && b->op != BinaryOp::Or && b->op != BinaryOp::Unify && b->op != BinaryOp::Univ;
-  if (relation || context.as<Literal>()) addVariables(context, bound);
+  const auto* l = context.as<Literal>();
+  if (l && l->isInternalAction()) return boundByLibraryCall(*l, bound);
+  if (relation || l) addVariables(context, bound);
 }
 
 Names boundAtStart(const Plan& plan, const GroundArguments& ground) {

@@ -424,6 +424,7 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   std::vector<unsigned> clauseCells;
   for (const FrameLayout& clause : widths.clauses) clauseCells.push_back(clause.cells);
   b.ruleDepths = computeRuleDepths(program, flows, widths, declarations, diags);
+  b.librarySolutions = librarySolutions(program, widths.frames, widths.clauses, domains, diags, b.complete);
   b.solver = solverSize(program, clauseCells, b.ruleDepths);
 
   ExplorationLimits limits;
@@ -576,7 +577,8 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   // belief bounds bound.
   for (const PlanCode& plan : code) {
     std::size_t cells = widths.frames[plan.planIndex].cells;
-    for (const ForLoop& loop : forLoops(program.agent().plans[plan.planIndex], widths.frames[plan.planIndex], program, b.beliefs)) {
+    for (const ForLoop& loop : forLoops(program.agent().plans[plan.planIndex], widths.frames[plan.planIndex], program,
+                                        b.beliefs, b.librarySolutions)) {
       cells += loop.cells();
     }
     b.frameCells = std::max(b.frameCells, static_cast<unsigned>(cells));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/Declarations.h"
+#include "analysis/LibraryGoals.h"
 #include "analysis/Program.h"
 #include "analysis/Rules.h"
 #include "analysis/TermWidths.h"
@@ -86,6 +87,9 @@ struct Bounds {
   unsigned eventCells = 0;  // arguments per queued event
   SolverSize solver;        // the rule solver's stacks
   RuleDepths ruleDepths;    // how deep each recursive cycle of rules nests
+  // The internal actions used as goals (contexts, conditions, rule bodies):
+  // the most solutions of each, which bound its retries on backtracking.
+  LibrarySolutions librarySolutions;
   std::vector<BeliefBound> beliefs;
   unsigned beliefsTotal = 0;
   std::vector<StructureSize> ram;

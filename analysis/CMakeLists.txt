@@ -9,6 +9,7 @@ aslc_library(aslc_analysis
   GoalRecursion.cpp
   IntentionStarts.cpp
   ForLoops.cpp
+  LibraryGoals.cpp
   PlanSteps.cpp
   Program.cpp
   Report.cpp

@@ -15,13 +15,13 @@ using namespace ast;
 namespace {
 
 // The most solutions a query has: a belief literal one per belief held, a
-// rule the sum over its clauses and beliefs, a conjunction the product, a
-// disjunction the sum. Unknown (nullopt) through
-// recursive rules or beyond kMaxForSolutions.
+// rule the sum over its clauses and beliefs, an internal action what
+// LibrarySolutions says, a conjunction the product, a disjunction the sum.
+// Unknown (nullopt) through recursive rules or beyond kMaxForSolutions.
 class Counter {
  public:
-  Counter(const Program& program, const std::vector<BeliefBound>& beliefs)
-      : agent_(program.agent()), rules_(rulesOf(program.agent())) {
+  Counter(const Program& program, const std::vector<BeliefBound>& beliefs, const LibrarySolutions& library)
+      : agent_(program.agent()), rules_(rulesOf(program.agent())), library_(library) {
     for (const BeliefBound& b : beliefs) held_[b.signature] = b.count;
   }
 
@@ -34,6 +34,10 @@ class Counter {
     const auto* l = q.as<Literal>();
     if (!l || l->functorKind == FunctorKind::True) return 1;  // a relation, `not`, `true`
     if (l->functorKind == FunctorKind::False) return 0;
+    if (l->isInternalAction()) {
+      auto it = library_.find(l);
+      return it == library_.end() ? std::nullopt : capped(it->second);
+    }
     auto sig = signatureOf(*l);
     if (!sig) return std::nullopt;
     // A belief matches once per way its annotations unify with the query's.
@@ -74,6 +78,7 @@ class Counter {
   }
   const Agent& agent_;
   std::map<Signature, std::vector<std::size_t>> rules_;
+  const LibrarySolutions& library_;
   std::map<Signature, unsigned> held_;
   std::set<Signature> active_;
   std::optional<std::map<Signature, unsigned>> mostAnnotations_;
@@ -108,7 +113,7 @@ void outsideLoops(const Body& body, Fn&& fn) {
 }  // namespace
 
 std::vector<ForLoop> forLoops(const Plan& plan, const FrameLayout& frame, const Program& program,
-                              const std::vector<BeliefBound>& beliefs) {
+                              const std::vector<BeliefBound>& beliefs, const LibrarySolutions& library) {
   std::vector<ForLoop> loops;
   if (!plan.body) return loops;
   std::vector<const Formula*> all;
@@ -124,7 +129,7 @@ std::vector<ForLoop> forLoops(const Plan& plan, const FrameLayout& frame, const 
   forEachVariable(*plan.trigger.literal, add);
   if (plan.context) forEachVariable(*plan.context, add);
   outsideLoops(*plan.body, add);
-  Counter counter(program, beliefs);
+  Counter counter(program, beliefs, library);
   unsigned offset = frame.cells;
   forEachFor(*plan.body, [&](const Formula& f) {
     // Bound before the loop: used before it outside the loops, or earlier in

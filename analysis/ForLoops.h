@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/Bounds.h"
+#include "analysis/LibraryGoals.h"
 
 namespace aslc::analysis {
 
@@ -28,8 +29,9 @@ struct ForLoop {
 };
 
 // The plan's loops in source order; the first starts after the variables
-// of `frame` (the plan's layout, whose rooms the solutions keep).
+// of `frame` (the plan's layout, whose rooms the solutions keep). An
+// internal action in a loop's query has the solutions `library` gives it.
 std::vector<ForLoop> forLoops(const ast::Plan& plan, const FrameLayout& frame, const Program& program,
-                              const std::vector<BeliefBound>& beliefs);
+                              const std::vector<BeliefBound>& beliefs, const LibrarySolutions& library);
 
 }  // namespace aslc::analysis

@@ -449,6 +449,9 @@ class Checker {
       return;
     }
     if (const auto* l = t.as<Literal>()) {
+      // A compiled internal action is a goal as in a body.
+      const CompiledAction* a = l->isInternalAction() ? findCompiledAction(l->functor) : nullptr;
+      if (a) return libraryCall(*l, *a, env, quoted(l->functor));
       beliefRead(*l, env, false);
       return;
     }

@@ -184,6 +184,8 @@ class Collector : public BindingVisitor {
       }
     } else if (const auto* u = t.as<Unary>()) {
       if (u->op == UnaryOp::Not) conditionParts(*u->operand, bound);
+    } else if (const auto* l = t.as<Literal>(); l && l->isInternalAction()) {
+      libraryCall(*l, bound);
     } else {
       use(Flow::Belief, t, false, bound);
     }
@@ -210,13 +212,16 @@ class Collector : public BindingVisitor {
       case FormulaKind::RemoveBeliefNewFocus: use(Flow::Belief, *t, false, bound, true); return;
       case FormulaKind::Constraint: conditionParts(*t, bound); return;
       case FormulaKind::Action:
-        if (const auto* l = t->as<Literal>(); l && l->isInternalAction()) {
-          for (const TermPtr& a : l->args) printed.push_back({a.get(), plan_});
-          if (findCompiledAction(l->functor)) libraryCalls.push_back({l, plan_, restrictedTo(bound, *l)});
-        }
+        if (const auto* l = t->as<Literal>(); l && l->isInternalAction()) libraryCall(*l, bound);
         return;
       default: return;
     }
+  }
+
+  // An internal action builds its arguments; a compiled one binds its outputs.
+  void libraryCall(const Literal& l, const Names& bound) {
+    for (const TermPtr& a : l.args) printed.push_back({a.get(), plan_});
+    if (findCompiledAction(l.functor)) libraryCalls.push_back({&l, plan_, restrictedTo(bound, l)});
   }
 
   // A query of a predicate with rules meets its rules' answers (and its

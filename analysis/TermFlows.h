@@ -49,7 +49,8 @@ struct Meet {
   Names bound;
 };
 
-// A compiled internal action in a plan body (frontend/StandardLibrary.h):
+// A compiled internal action in a plan body, a context, a condition or a
+// rule body (frontend/StandardLibrary.h):
 // its outputs take what its inputs can give. `bound` keeps only its variables.
 struct LibraryCall {
   const ast::Literal* call;

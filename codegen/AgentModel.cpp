@@ -6,6 +6,7 @@
 
 #include "analysis/Annotations.h"
 #include "analysis/ForLoops.h"
+#include "analysis/LibraryGoals.h"
 #include "analysis/Rules.h"
 #include "frontend/AstWalk.h"
 #include "frontend/StandardLibrary.h"
@@ -417,6 +418,13 @@ class Lowerer {
         q->kind = l->functorKind == FunctorKind::True ? Query::Kind::True : Query::Kind::False;
         return q;
       }
+      if (const CompiledAction* action = analysis::libraryGoal(*l)) {
+        q->kind = Query::Kind::Library;
+        q->library = action;
+        q->solutions = librarySolutions(*l);
+        q->pattern = pattern(l->args, &vars);
+        return q;
+      }
       auto sig = signatureOf(*l);
       if (!sig) {
         unsupported(term.range, "this condition", "a query needs a known predicate");
@@ -436,6 +444,13 @@ class Lowerer {
     }
     unsupported(term.range, "this condition", "a condition is a belief, a relation, or a combination with & | not");
     return q;
+  }
+
+  // The most solutions of an internal action used as a goal (the analysis
+  // reported one it could not bound).
+  std::uint32_t librarySolutions(const Literal& call) const {
+    auto it = bounds_.librarySolutions.find(&call);
+    return it == bounds_.librarySolutions.end() ? 1 : it->second;
   }
 
   // ------------------------------------------------------------ rules
@@ -517,6 +532,13 @@ class Lowerer {
       out.push_back({kOp, 0, 1, l->functorKind == FunctorKind::True ? kTrue : kFalse});
       return;
     }
+    if (const CompiledAction* action = analysis::libraryGoal(*l)) {
+      // An internal action: the solver calls it (rt.h, aslc_agent_action).
+      model_.actionSolutions[static_cast<std::uint32_t>(at)] = librarySolutions(*l);
+      out.push_back({});
+      for (const TermPtr& a : l->args) encode(*a, &vars, out);
+      return finish(kAction, static_cast<std::uint8_t>(l->args.size()), action->id());
+    }
     if (l->hasAnnotations) unsupported(term.range, "an annotated belief query", "annotations are not compiled yet");
     auto sig = signatureOf(*l);
     if (!sig || l->args.size() > 255) {
@@ -546,7 +568,7 @@ class Lowerer {
     if (plan.body) forEachVariable(*plan.body, add);
     m.variables = layout.cells;
     m.atomic = analysis::isAtomic(plan);
-    loops_ = analysis::forLoops(plan, layout, program_, bounds_.beliefs);
+    loops_ = analysis::forLoops(plan, layout, program_, bounds_.beliefs, bounds_.librarySolutions);
     for (const analysis::ForLoop& loop : loops_) m.loopCells += loop.cells();
     if (!kindOf(key)) unsupported(plan.trigger.range, "this trigger", "the profile check rejects it");
     if (const auto* l = plan.trigger.literal->as<Literal>()) {

@@ -30,7 +30,7 @@ struct Cell {
   std::uint32_t value = 0;
 };
 
-enum CellTag : std::uint8_t { kFree, kInt, kFloat, kAtom, kString, kStruct, kNil, kCons, kVar, kAnon, kOp, kBelief, kCall, kFunction };
+enum CellTag : std::uint8_t { kFree, kInt, kFloat, kAtom, kString, kStruct, kNil, kCons, kVar, kAnon, kOp, kBelief, kCall, kFunction, kAction };
 enum OpCode : std::uint32_t {
   kAdd, kSub, kMul, kDiv, kIntDiv, kMod, kPow, kNeg,
   kLess, kLessEqual, kGreater, kGreaterEqual, kEqual, kNotEqual, kUnify,
@@ -90,10 +90,16 @@ struct ClauseModel {
 };
 
 // A context, an `if`/`while` condition or a test goal, compiled to a search.
+// Library: a compiled internal action as a goal; one that enumerates keeps
+// its place in the enumeration (runtime/src/library.c, _next) in a word of
+// the function's stack while the search lasts, and is retried from there
+// at most `solutions` times.
 struct Query {
-  enum class Kind { True, False, Belief, Rule, Test, And, Or, Not } kind = Kind::True;
+  enum class Kind { True, False, Belief, Rule, Test, And, Or, Not, Library } kind = Kind::True;
   std::uint32_t predicate = 0;  // Belief
-  PatternRef pattern;           // Belief: the arguments; Rule: one kCall cell; Test: one relational expression
+  PatternRef pattern;           // Belief, Library: the arguments; Rule: one kCall cell; Test: one relational expression
+  const CompiledAction* library = nullptr;  // Library
+  std::uint32_t solutions = 1;              // Library
   std::unique_ptr<Query> lhs, rhs;
 };
 
@@ -168,6 +174,9 @@ struct AgentModel {
   // of a belief's (runtime/src/annotations.c): 0 where none does.
   unsigned annotationElements = 0;
   std::vector<ClauseModel> clauses;
+  // The internal actions of rule bodies (kAction goals, by pool offset):
+  // the most solutions of each (analysis/LibraryGoals.h).
+  std::map<std::uint32_t, std::uint32_t> actionSolutions;
   // The arguments of the `!g` and `?g` formulas a finished goal is unified
   // with (the runtime's sites: a waiting frame names one).
   std::vector<PatternRef> sites;

@@ -54,6 +54,7 @@ class Emitter {
     emitPerceive();
     emitPower();
     emitFunctions();
+    emitActions();
     emitProgram();
     emitExports();
   }
@@ -278,8 +279,50 @@ class Emitter {
       case Query::Kind::Belief: return emitBeliefQuery(q, s, success, failure);
       // The solver keeps the call's choice points for the retry.
       case Query::Kind::Rule: return emitCalledQuery("rule", rtRuleFirst_, rtRuleNext_, q, s, success, failure);
+      case Query::Kind::Library: return emitLibraryQuery(q, s, success, failure);
     }
     return {failure, failure};
+  }
+
+  // A compiled internal action as a goal: `f(p, args, count, vars, trail)`
+  // holds or fails. One that enumerates (CompiledAction::enumerates) is
+  // called as f_next with its place in the enumeration, a word on this
+  // function's stack: 0 for the first solution, and after one where the
+  // next is looked for, or 0 when it was the last. A retry undoes the
+  // solution's bindings and, while the word is not 0, asks for the next one:
+  // at most as many times as the analysis found solutions.
+  Goal emitLibraryQuery(const Query& q, const Scope& s, BasicBlock* success, BasicBlock* failure) {
+    const CompiledAction& action = *q.library;
+    Value* mark = entryAlloca(i32_, "action.mark");
+    Value* state = action.enumerates ? entryAlloca(i32_, "action.state") : nullptr;
+    BasicBlock* entry = block("action");
+    BasicBlock* retry = block("action.retry");
+    std::string name(action.runtime);
+    std::vector<Type*> params{ptr_, ptr_, i32_, ptr_, ptr_};
+    if (state) params.push_back(ptr_);
+    Function* f = declare(state ? name + "_next" : name, i32_, params);
+    auto call = [&]() {
+      std::vector<Value*> args{s.program, patternPtr(q.pattern), u32(q.pattern.count), s.vars, s.trail};
+      if (state) args.push_back(state);
+      Value* ok = b_.CreateCall(f, args);
+      b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), success, failure);
+    };
+    b_.SetInsertPoint(entry);
+    b_.CreateStore(b_.CreateLoad(i32_, trailCount(s)), mark);
+    if (state) b_.CreateStore(u32(0), state);
+    call();
+    b_.SetInsertPoint(retry);
+    b_.CreateCall(rtUndo_, {s.vars, s.trail, b_.CreateLoad(i32_, mark)});
+    if (!state) {
+      b_.CreateBr(failure);
+      return {entry, retry};
+    }
+    BasicBlock* more = block("action.more");
+    b_.CreateCondBr(b_.CreateICmpNE(b_.CreateLoad(i32_, state), u32(0)), more, failure);
+    b_.SetInsertPoint(more);
+    b_.CreateCall(loopMark_, {u32(kLoopConstantMark + q.solutions)});
+    call();
+    return {entry, retry};
   }
 
   // A query the runtime answers: `first` finds a solution; a retry undoes
@@ -1098,6 +1141,45 @@ class Emitter {
       b_.SetInsertPoint(body);
       std::string name = "aslc_rt_fn_" + std::string(compiledFunctions()[f].runtimeName);
       b_.CreateRet(b_.CreateCall(declare(name, i32_, entryParams), forwarded));
+    }
+  }
+
+  // The rule bodies' internal actions (rt.h, aslc_agent_action): a switch
+  // over the actions they use, each a direct call of its runtime entry
+  // (the _next one of an action that enumerates), as emitFunctions does.
+  void emitActions() {
+    std::set<std::uint32_t> used;
+    for (const Cell& c : m_.pool) {
+      if (c.tag == kAction) used.insert(c.value);
+    }
+    Function* dispatcher = define("aslc_agent_action", i32_, {ptr_, i32_, ptr_, i32_, ptr_, ptr_, ptr_}, true);
+    // Not inlined into the solver: the actions' terms on the stack would
+    // make its frame one whose epilogue the stack analysis does not follow.
+    dispatcher->addFnAttr(Attribute::NoInline);
+    IRBuilder<>::InsertPointGuard guard(b_);
+    auto* entry = BasicBlock::Create(c_, "entry", dispatcher);
+    auto* none = BasicBlock::Create(c_, "none", dispatcher);
+    b_.SetInsertPoint(none);
+    b_.CreateRet(u32(0));  // no other id is in the program's pool
+    b_.SetInsertPoint(entry);
+    std::vector<Value*> args;
+    for (Argument& a : dispatcher->args()) args.push_back(&a);
+    SwitchInst* sw = b_.CreateSwitch(args[1], none, static_cast<unsigned>(used.size()));
+    for (std::uint32_t id : used) {
+      const CompiledAction& action = compiledActions()[id];
+      auto* body = BasicBlock::Create(c_, "action", dispatcher);
+      sw->addCase(cast<ConstantInt>(u32(id)), body);
+      b_.SetInsertPoint(body);
+      // p, args, count, vars, trail (and the state): the id is the switch's.
+      std::vector<Value*> forwarded{args[0], args[2], args[3], args[4], args[5]};
+      std::vector<Type*> params{ptr_, ptr_, i32_, ptr_, ptr_};
+      std::string name(action.runtime);
+      if (action.enumerates) {
+        forwarded.push_back(args[6]);
+        params.push_back(ptr_);
+        name += "_next";
+      }
+      b_.CreateRet(b_.CreateCall(declare(name, i32_, params), forwarded));
     }
   }
 

@@ -114,8 +114,8 @@ std::uint64_t testCalls(const std::vector<codegen::Cell>& pool, std::vector<std:
 // search is counted as its rounds and its solutions: a conjunction
 // searches its right side once per solution of its left, a belief or a
 // stored group gives a solution per belief it may hold (each way its
-// annotations match: 255 at most), and each retried clause or belief is a
-// round. Every call and every `&` and `not` holds a node of the solver's
+// annotations match: 255 at most), an internal action one per solution it
+// may give, and each retried clause or belief is a round. Every call and every `&` and `not` holds a node of the solver's
 // stack until the search backtracks past it, so a branch of the search
 // holds at most `nodes` of them: deeper recursion faults. Saturates at
 // kManyCalls, also where the counting would take too long.
@@ -164,6 +164,12 @@ class SolverSteps {
       return {add(1, s), s};
     }
     if (e.tag == codegen::kCall) return call(e.value, nodes);
+    if (e.tag == codegen::kAction) {
+      // An internal action: a round per solution it may give (the first
+      // and each retry), and the round that finds no more.
+      std::uint64_t s = m_.actionSolutions.contains(at) ? m_.actionSolutions.at(at) : 1;
+      return {add(1, s), s};
+    }
     if (e.tag != codegen::kOp || e.value == codegen::kTrue) return {1, 1};
     if (e.value == codegen::kFalse) return {1, 0};
     std::uint32_t lhs = at + 1, rhs = lhs + m_.pool.at(lhs).size;

@@ -278,7 +278,9 @@ class Checker {
         }
       } else if (l.isInternalAction()) {
         if (!internalAction(l)) return;
-        if (place == Place::Context) {
+        // The actions on lists and terms are goals there as in Jason;
+        // the others act (print, fail, stop).
+        if (place == Place::Context && !findCompiledAction(l.functor)) {
           unsupported(l.range, "internal action '" + l.functor + "' in a context or rule",
                       "contexts are evaluated while a plan is chosen and must not act");
           return;

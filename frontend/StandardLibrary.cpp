@@ -283,24 +283,26 @@ constexpr CompiledAction kCompiled[] = {
     {".list", 1, 1, 1, 1, "aslc_rt_ia_list", {}, true},
     {".literal", 1, 1, 1, 1, "aslc_rt_ia_literal", {}, true},
     {".max", 2, 3, 2, 2, "aslc_rt_ia_max", kElementOfFirst},
-    {".member", 2, 2, 2, 2, "aslc_rt_ia_member", kMember},
+    {".member", 2, 2, 2, 2, "aslc_rt_ia_member", kMember, false, -1, -1, true},
     {".min", 2, 3, 2, 2, "aslc_rt_ia_min", kElementOfFirst},
-    {".nth", 3, 3, 3, 3, "aslc_rt_ia_nth", kNth, false, -1, 1},
+    {".nth", 3, 3, 3, 3, "aslc_rt_ia_nth", kNth, false, -1, 1, true},
     {".number", 1, 1, 1, 1, "aslc_rt_ia_number", {}, true},
-    {".prefix", 2, 2, 2, 2, "aslc_rt_ia_prefix", kSublist, false, -1, 1},
-    {".range", 3, 4, 3, 4, "aslc_rt_ia_range", kFirstNumber},
+    {".prefix", 2, 2, 2, 2, "aslc_rt_ia_prefix", kSublist, false, -1, 1, true},
+    {".range", 3, 4, 3, 4, "aslc_rt_ia_range", kFirstNumber, false, -1, -1, true},
     {".reverse", 2, 2, 2, 2, "aslc_rt_ia_reverse", kPartOfFirst, false, -1, 0},
     {".sort", 2, 2, 2, 2, "aslc_rt_ia_sort", kPartOfFirst},
     {".string", 1, 1, 1, 1, "aslc_rt_ia_string", {}, true},
     {".structure", 1, 1, 1, 1, "aslc_rt_ia_structure", {}, true},
-    {".sublist", 2, 2, 2, 2, "aslc_rt_ia_sublist", kSublist, false, -1, 1},
-    {".suffix", 2, 2, 2, 2, "aslc_rt_ia_suffix", kSublist, false, -1, 1},
+    {".sublist", 2, 2, 2, 2, "aslc_rt_ia_sublist", kSublist, false, -1, 1, true},
+    {".suffix", 2, 2, 2, 2, "aslc_rt_ia_suffix", kSublist, false, -1, 1, true},
     {".union", 3, 3, 3, 3, "aslc_rt_ia_union", kJoined},
 };
 
 }  // namespace
 
 std::span<const CompiledAction> compiledActions() { return kCompiled; }
+
+std::uint32_t CompiledAction::id() const { return static_cast<std::uint32_t>(this - kCompiled); }
 
 bool CompiledAction::isOutput(std::size_t k, std::size_t count) const {
   return std::any_of(outputs.begin(), outputs.end(), [&](const ActionOutput& o) { return argumentAt(o.argument, count) == k; });

@@ -122,6 +122,15 @@ struct CompiledAction {
   // An argument that, given a string, would make a new string (.concat's
   // first, .reverse's): not compiled, strings being the program's constants.
   std::int8_t newString = -1;
+  // Jason enumerates several solutions on backtracking (its execute returns
+  // an iterator): the runtime also has aslc_rt_ia_NAME_next, which resumes
+  // the enumeration (runtime/src/library.c). Contexts, conditions and rule
+  // bodies retry it; a plan body takes the first solution, as Jason does.
+  bool enumerates = false;
+
+  // Its number in compiledActions(): the id a rule body's goal names
+  // (runtime/src/rt.h, aslc_agent_action).
+  std::uint32_t id() const;
 
   bool isOutput(std::size_t k, std::size_t count) const;
   // Whether argument k needs a value where the action runs.

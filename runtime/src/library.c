@@ -10,7 +10,21 @@
  * wrong argument, the plan fails as well). A result is built on the C stack
  * in ASLC_SCRATCH_CELLS cells; one that does not fit, or a string Jason
  * would make (strings are the program's constants here), stops the agent
- * with a fault instead. Only the functions a program calls are linked. */
+ * with a fault instead. Only the functions a program calls are linked.
+ *
+ * The actions of which Jason enumerates several solutions (.member, .nth
+ * with an unbound index, .range with an unbound variable, .sublist,
+ * .prefix, .suffix) have a second entry that resumes the enumeration:
+ *
+ *   uint32_t aslc_rt_ia_NAME_next(p, args, count, vars, trail, state)
+ *
+ * `*state` is 0 for the first solution; after a solution it says where the
+ * next one is looked for, or is 0 again when that was the last, so a
+ * caller retries only while it is not 0. Nothing else is kept between the
+ * calls: the caller undoes the solution's bindings before it retries, so
+ * the arguments are built again as they were. A plan body takes the first
+ * solution (the entry without _next); contexts, conditions and rule bodies
+ * retry on backtracking (codegen/Emitter.cpp, solver.c). */
 #include "internal.h"
 
 /* A list of ASLC_SCRATCH_CELLS cells has at most this many elements. */
@@ -56,6 +70,20 @@ static bool bind_int(const aslc_program *p, const aslc_cell *arg, int32_t n, asl
   aslc_cell c = {ASLC_INT, 0, 1, (uint32_t)n};
   return bind(p, arg, &c, vars, trail);
 }
+
+/* A solution of an enumeration whose next candidate is `next` of `total`. */
+static uint32_t solution(uint32_t *state, uint32_t next, uint32_t total) {
+  *state = next < total ? next : 0;
+  return 1;
+}
+
+/* The body's entry of an enumerating action: its first solution. */
+#define FIRST_SOLUTION(name)                                                                               \
+  uint32_t aslc_rt_ia_##name(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars, \
+                             aslc_trail *trail) {                                                          \
+    uint32_t state = 0;                                                                                    \
+    return aslc_rt_ia_##name##_next(p, args, count, vars, trail, &state);                                  \
+  }
 
 /* A new string would be needed (Jason's string forms of .concat, .reverse,
  * .delete, .nth): the profile has no storage for strings made at run time. */
@@ -147,26 +175,27 @@ uint32_t aslc_rt_ia_length(const aslc_program *p, const aslc_cell *args, uint32_
   return n >= 0 && bind_int(p, argument(args, 1), n, vars, trail);
 }
 
-/* .member(X, L): X unified with the first element it unifies with (a plan
- * body takes the first of Jason's solutions). */
-uint32_t aslc_rt_ia_member(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
-                           aslc_trail *trail) {
+/* .member(X, L): X unified with each element it unifies with, in order;
+ * `*state` is the element to try next. */
+uint32_t aslc_rt_ia_member_next(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
+                                aslc_trail *trail, uint32_t *state) {
   (void)count;
   term l;
   const aslc_cell *items[MAX_ELEMENTS];
   if (!value_of(p, argument(args, 1), vars, l)) return 0;
   int32_t n = elements(p, l, items);
-  for (int32_t k = 0; k < n; ++k) {
+  for (int32_t k = (int32_t)*state; k < n; ++k) {
     ASLC_LOOP_CONSTANT(MAX_ELEMENTS);
-    if (bind(p, args, items[k], vars, trail)) return 1;
+    if (bind(p, args, items[k], vars, trail)) return solution(state, (uint32_t)k + 1, (uint32_t)n);
   }
   return 0;
 }
+FIRST_SOLUTION(member)
 
 /* .nth(I, L, X): element I (from 0) of L; with I unbound, the first element
  * X unifies with, and its index. An index out of range fails. */
-uint32_t aslc_rt_ia_nth(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
-                        aslc_trail *trail) {
+uint32_t aslc_rt_ia_nth_next(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
+                             aslc_trail *trail, uint32_t *state) {
   (void)count;
   term l;
   aslc_cell index[ASLC_SCRATCH_CELLS];
@@ -179,18 +208,19 @@ uint32_t aslc_rt_ia_nth(const aslc_program *p, const aslc_cell *args, uint32_t c
     float f;
     __builtin_memcpy(&f, &index->value, sizeof f);
     int32_t i = index->tag == ASLC_INT ? (int32_t)index->value : aslc_rt_float_to_int(f);
-    return i >= 0 && i < n && bind(p, x, items[i], vars, trail);
+    return i >= 0 && i < n && bind(p, x, items[i], vars, trail); /* one solution: `*state` stays 0 */
   }
   if (index->tag != ASLC_FREE) return 0;
-  for (int32_t k = 0; k < n; ++k) {
+  for (int32_t k = (int32_t)*state; k < n; ++k) { /* each match and its index, in order */
     ASLC_LOOP_CONSTANT(MAX_ELEMENTS);
     uint32_t mark = trail->count;
     if (!bind(p, x, items[k], vars, trail)) continue;
-    if (bind_int(p, args, k, vars, trail)) return 1;
+    if (bind_int(p, args, k, vars, trail)) return solution(state, (uint32_t)k + 1, (uint32_t)n);
     aslc_rt_undo(vars, trail, mark);
   }
   return 0;
 }
+FIRST_SOLUTION(nth)
 
 /* .concat(L1, ..., Ln, R): the lists one after another. */
 uint32_t aslc_rt_ia_concat(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
@@ -359,10 +389,15 @@ uint32_t aslc_rt_ia_delete(const aslc_program *p, const aslc_cell *args, uint32_
 }
 
 /* .range(X, S, E) and .range(X, S, E, Step), on Java's (int) of each bound:
- * with X unbound, its first value S (if S <= E, S >= E for a step of 0 or
- * less); with X bound, whether S <= X <= E, whatever the step (as Jason). */
-uint32_t aslc_rt_ia_range(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
-                          aslc_trail *trail) {
+ * with X unbound, the values S, S + Step, ... while they are at most E (at
+ * least E for a step of 0 or less), `*state` counting those taken; with X
+ * bound, whether S <= X <= E, whatever the step (as Jason). Jason repeats S
+ * forever for a step of 0; here it is one solution (the analysis rejects
+ * such a range where its solutions are retried). */
+static bool in_range(int64_t v, int32_t end, int32_t step) { return step > 0 ? v <= end : v >= end; }
+
+uint32_t aslc_rt_ia_range_next(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
+                               aslc_trail *trail, uint32_t *state) {
   aslc_cell x[ASLC_SCRATCH_CELLS], bound[ASLC_SCRATCH_CELLS];
   int32_t values[3] = {0, 0, 1}; /* start, end, step */
   if (!value_of(p, args, vars, x)) return 0;
@@ -372,11 +407,17 @@ uint32_t aslc_rt_ia_range(const aslc_program *p, const aslc_cell *args, uint32_t
     values[k - 1] = as_index(bound);
   }
   int32_t start = values[0], end = values[1], step = values[2];
-  if (x->tag == ASLC_FREE) return (step > 0 ? start <= end : start >= end) && bind_int(p, args, start, vars, trail);
+  if (x->tag == ASLC_FREE) {
+    int64_t k = *state, v = start + k * step;
+    if (!in_range(v, end, step) || !bind_int(p, args, (int32_t)v, vars, trail)) return 0;
+    bool more = step != 0 && in_range(v + step, end, step);
+    return solution(state, more ? (uint32_t)k + 1 : 0, UINT32_MAX);
+  }
   if (!is_number(x)) return 0;
   int32_t v = as_index(x);
   return v >= start && v <= end;
 }
+FIRST_SOLUTION(range)
 
 /* Elements [from, to) of `items` as a list in `out`, unified with `arg`.
  * Not inlined: inlined into set_operation, LLVM split its loop into copies
@@ -403,53 +444,58 @@ static int32_t list_argument(const aslc_program *p, const aslc_cell *args, uint3
   return elements(p, value, items);
 }
 
-/* .sublist(S, L), .prefix(P, L), .suffix(S, L): the first part of L, in
+/* .sublist(S, L), .prefix(P, L), .suffix(S, L): each part of L, in
  * Jason's order, that unifies with the first argument; [] comes last.
  * sublist: from each start, the longest first ([a,b,c], [a,b], [a], [b,c],
  * [b], [c], []); prefix: [a,b,c], [a,b], [a], []; suffix: [a,b,c], [b,c],
- * [c], []. */
-uint32_t aslc_rt_ia_sublist(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
-                            aslc_trail *trail) {
+ * [c], []. `*state` is the number of the part to try next, in that order. */
+uint32_t aslc_rt_ia_sublist_next(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
+                                 aslc_trail *trail, uint32_t *state) {
   (void)count;
   term l, out;
   const aslc_cell *items[MAX_ELEMENTS];
   int32_t n = list_argument(p, args, 1, vars, l, items);
   if (n < 0) return 0;
+  uint32_t part = 0, parts = (uint32_t)(n * (n + 1) / 2) + 1; /* the last is [] */
   for (int32_t from = 0; from < n; ++from) {
     ASLC_LOOP_CONSTANT(MAX_ELEMENTS);
     for (int32_t to = n; to > from; --to) {
       ASLC_LOOP_CONSTANT(MAX_ELEMENTS);
-      if (bind_slice(p, args, items, from, to, out, vars, trail)) return 1;
+      if (part++ < *state) continue;
+      if (bind_slice(p, args, items, from, to, out, vars, trail)) return solution(state, part, parts);
     }
   }
-  return bind_slice(p, args, items, 0, 0, out, vars, trail);
+  return bind_slice(p, args, items, 0, 0, out, vars, trail) && solution(state, parts, parts);
 }
+FIRST_SOLUTION(sublist)
 
-uint32_t aslc_rt_ia_prefix(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
-                           aslc_trail *trail) {
+uint32_t aslc_rt_ia_prefix_next(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
+                                aslc_trail *trail, uint32_t *state) {
   (void)count;
   term l, out;
   const aslc_cell *items[MAX_ELEMENTS];
   int32_t n = list_argument(p, args, 1, vars, l, items);
-  for (int32_t to = n; to >= 0; --to) {
+  for (int32_t to = n - (int32_t)*state; to >= 0; --to) {
     ASLC_LOOP_CONSTANT(MAX_ELEMENTS + 1);
-    if (bind_slice(p, args, items, 0, to, out, vars, trail)) return 1;
+    if (bind_slice(p, args, items, 0, to, out, vars, trail)) return solution(state, (uint32_t)(n - to) + 1, (uint32_t)n + 1);
   }
   return 0;
 }
+FIRST_SOLUTION(prefix)
 
-uint32_t aslc_rt_ia_suffix(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
-                           aslc_trail *trail) {
+uint32_t aslc_rt_ia_suffix_next(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
+                                aslc_trail *trail, uint32_t *state) {
   (void)count;
   term l, out;
   const aslc_cell *items[MAX_ELEMENTS];
   int32_t n = list_argument(p, args, 1, vars, l, items);
-  for (int32_t from = 0; from <= n; ++from) {
+  for (int32_t from = (int32_t)*state; from <= n; ++from) {
     ASLC_LOOP_CONSTANT(MAX_ELEMENTS + 1);
-    if (bind_slice(p, args, items, from, n, out, vars, trail)) return 1;
+    if (bind_slice(p, args, items, from, n, out, vars, trail)) return solution(state, (uint32_t)from + 1, (uint32_t)n + 1);
   }
   return 0;
 }
+FIRST_SOLUTION(suffix)
 
 /* Adds `item` to the sorted `set` of `*n` terms unless an equal one (in
  * Jason's order) is there: Java's TreeSet.add, the first kept. */

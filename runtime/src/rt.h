@@ -36,7 +36,10 @@ enum aslc_tag {
   ASLC_CALL = 12,   /* value: rule; `arity` argument patterns follow */
   /* In patterns: a call of one of Jason's arithmetic functions, evaluated
    * where an expression is (value: aslc_function; `arity` arguments follow). */
-  ASLC_FUNCTION = 13
+  ASLC_FUNCTION = 13,
+  /* In rule bodies: one of Jason's internal actions on lists and terms
+   * (value: its id for aslc_agent_action; `arity` argument patterns follow). */
+  ASLC_ACTION = 14
 };
 
 /* Jason's default arithmetic functions that aslc compiles (math.c). The
@@ -211,6 +214,14 @@ typedef struct aslc_program aslc_program;
 #define ASLC_NO_RELEVANT_PLAN (-1)
 #define ASLC_NO_APPLICABLE_PLAN (-2)
 int32_t aslc_agent_select(const aslc_program *p, uint32_t trigger, const aslc_cell *args, aslc_frame *out);
+/* Internal action `id` of a rule body (frontend/StandardLibrary.cpp's
+ * compiled actions, numbered in its order) on `count` argument patterns
+ * over `vars`: as aslc_rt_ia_NAME_next (library.c), `*state` 0 for the
+ * first solution and where the next is, or 0 after the last; an action
+ * with one solution leaves it 0. A switch that calls the entries of the
+ * actions the rules use directly, so that only those are linked. */
+uint32_t aslc_agent_action(const aslc_program *p, uint32_t id, const aslc_cell *args, uint32_t count, aslc_cell *vars,
+                           aslc_trail *trail, uint32_t *state);
 /* One step of the frame's plan: an aslc_outcome. */
 uint32_t aslc_agent_run(const aslc_program *p, uint32_t intention, aslc_frame *frame);
 /* Polls the percepts (the belief update). */

@@ -30,7 +30,8 @@ enum choice_kind {
   CHOICE_BELIEF, /* the belief `goal` from index `alt`, its annotations' way `solution` */
   CHOICE_CLAUSE, /* the call `goal` from clause `alt` (stored beliefs: from belief `from`, way `solution`) */
   CHOICE_OR,     /* the right side `goal` of a `|` */
-  CHOICE_NOT     /* the operand of a `not` failed: go on with `next` */
+  CHOICE_NOT,    /* the operand of a `not` failed: go on with `next` */
+  CHOICE_ACTION  /* the internal action `goal`'s next solution, from its state `alt | from << 16` */
 };
 
 typedef struct choice {
@@ -196,6 +197,23 @@ static int prove_stored(machine *m, const goal *g, const aslc_rule *rule, uint32
   return FAILED;
 }
 
+/* An internal action (aslc_agent_action): its first solution, or on
+ * backtracking the next one from where its choice point left it. While it
+ * has more, a choice point keeps that place. Not inlined: its trail on the
+ * stack would take the caller's frame past what Thumb's `sub sp, #imm`
+ * reaches, into a form the stack analysis does not follow. */
+__attribute__((noinline)) static int prove_action(machine *m, const goal *g) {
+  const aslc_cell *e = at(m, g->at);
+  uint32_t state = (uint32_t)g->alt | (uint32_t)g->from << 16;
+  aslc_trail local;
+  local.count = 0;
+  if (!aslc_agent_action(m->p, e->value, e + 1, e->arity, env_vars(m, g->env), &local, &state)) return FAILED;
+  if (state != 0 && !push_choice(m, CHOICE_ACTION, (uint16_t)state, (uint16_t)(state >> 16), 0, g->at, g->env, g->next)) {
+    return FAILED;
+  }
+  return keep(m, g->env, &local) ? PROVED : FAILED;
+}
+
 /* A call: the first clause from `g->alt` whose head unifies; its body next. */
 static int prove_call(machine *m, goal *g) {
   const aslc_program *p = m->p;
@@ -288,6 +306,7 @@ static int prove(machine *m, goal *g) {
   switch (e->tag) {
     case ASLC_BELIEF: outcome = prove_belief(m, g); break;
     case ASLC_CALL: outcome = prove_call(m, g); break;
+    case ASLC_ACTION: outcome = prove_action(m, g); break;
     case ASLC_OP:
       switch (e->value) {
         case ASLC_OP_TRUE: outcome = PROVED; break;

@@ -103,6 +103,12 @@ uint32_t aslc_agent_function(const aslc_program* p, uint32_t id, const aslc_cell
   return aslc_rt_function(p, id, args, list, vars, out);
 }
 
+// Rule bodies here call no internal action (a compiled program has a switch over its own).
+uint32_t aslc_agent_action(const aslc_program*, uint32_t, const aslc_cell*, uint32_t, aslc_cell*, aslc_trail*, uint32_t*) {
+  ADD_FAILURE() << "an internal action in a rule body";
+  return 0;
+}
+
 void aslc_agent_perceive(const aslc_program* p) {
   ++g_agent.perceives;
   if (g_agent.perceive) g_agent.perceive(p);
