@@ -449,9 +449,8 @@ class Checker {
       return;
     }
     if (const auto* l = t.as<Literal>()) {
-      // A compiled internal action is a goal as in a body.
-      const CompiledAction* a = l->isInternalAction() ? findCompiledAction(l->functor) : nullptr;
-      if (a) return libraryCall(*l, *a, env, quoted(l->functor));
+      // An internal action is a goal as in a body.
+      if (l->isInternalAction()) return action(*l, env);
       beliefRead(*l, env, false);
       return;
     }

@@ -418,6 +418,11 @@ class Lowerer {
         q->kind = l->functorKind == FunctorKind::True ? Query::Kind::True : Query::Kind::False;
         return q;
       }
+      if (l->isInternalAction() && isPrint(l->functor)) {
+        q->kind = Query::Kind::Print;
+        q->pattern = pattern(l->args, &vars);
+        return q;
+      }
       if (const CompiledAction* action = analysis::libraryGoal(*l)) {
         q->kind = Query::Kind::Library;
         q->library = action;
@@ -532,12 +537,13 @@ class Lowerer {
       out.push_back({kOp, 0, 1, l->functorKind == FunctorKind::True ? kTrue : kFalse});
       return;
     }
-    if (const CompiledAction* action = analysis::libraryGoal(*l)) {
+    const CompiledAction* action = analysis::libraryGoal(*l);
+    if (action || (l->isInternalAction() && isPrint(l->functor))) {
       // An internal action: the solver calls it (rt.h, aslc_agent_action).
       model_.actionSolutions[static_cast<std::uint32_t>(at)] = librarySolutions(*l);
       out.push_back({});
       for (const TermPtr& a : l->args) encode(*a, &vars, out);
-      return finish(kAction, static_cast<std::uint8_t>(l->args.size()), action->id());
+      return finish(kAction, static_cast<std::uint8_t>(l->args.size()), action ? action->id() : kPrintGoalId);
     }
     if (l->hasAnnotations) unsupported(term.range, "an annotated belief query", "annotations are not compiled yet");
     auto sig = signatureOf(*l);

@@ -95,9 +95,11 @@ struct ClauseModel {
 // the function's stack while the search lasts, and is retried from there
 // at most `solutions` times.
 struct Query {
-  enum class Kind { True, False, Belief, Rule, Test, And, Or, Not, Library } kind = Kind::True;
+  // Print: .print or .println, which prints its arguments each time the
+  // search reaches it and holds once.
+  enum class Kind { True, False, Belief, Rule, Test, And, Or, Not, Library, Print } kind = Kind::True;
   std::uint32_t predicate = 0;  // Belief
-  PatternRef pattern;           // Belief, Library: the arguments; Rule: one kCall cell; Test: one relational expression
+  PatternRef pattern;           // Belief, Library, Print: the arguments; Rule: one kCall cell; Test: one relational expression
   const CompiledAction* library = nullptr;  // Library
   std::uint32_t solutions = 1;              // Library
   std::unique_ptr<Query> lhs, rhs;

@@ -280,6 +280,13 @@ class Emitter {
       // The solver keeps the call's choice points for the retry.
       case Query::Kind::Rule: return emitCalledQuery("rule", rtRuleFirst_, rtRuleNext_, q, s, success, failure);
       case Query::Kind::Library: return emitLibraryQuery(q, s, success, failure);
+      case Query::Kind::Print: {  // prints, and holds once
+        BasicBlock* entry = block("print");
+        b_.SetInsertPoint(entry);
+        b_.CreateCall(rtPrint_, {s.program, patternPtr(q.pattern), u32(q.pattern.count), s.vars});
+        b_.CreateBr(success);
+        return {entry, failure};
+      }
     }
     return {failure, failure};
   }
@@ -1166,10 +1173,15 @@ class Emitter {
     for (Argument& a : dispatcher->args()) args.push_back(&a);
     SwitchInst* sw = b_.CreateSwitch(args[1], none, static_cast<unsigned>(used.size()));
     for (std::uint32_t id : used) {
-      const CompiledAction& action = compiledActions()[id];
       auto* body = BasicBlock::Create(c_, "action", dispatcher);
       sw->addCase(cast<ConstantInt>(u32(id)), body);
       b_.SetInsertPoint(body);
+      if (id == kPrintGoalId) {  // .print, .println: one line, one solution
+        b_.CreateCall(rtPrint_, {args[0], args[2], args[3], args[4]});
+        b_.CreateRet(u32(1));
+        continue;
+      }
+      const CompiledAction& action = compiledActions()[id];
       // p, args, count, vars, trail (and the state): the id is the switch's.
       std::vector<Value*> forwarded{args[0], args[2], args[3], args[4], args[5]};
       std::vector<Type*> params{ptr_, ptr_, i32_, ptr_, ptr_};

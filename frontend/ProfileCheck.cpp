@@ -195,6 +195,7 @@ class Checker {
       case FormulaKind::For:
         for (const ConditionalBody& c : f.branches) {
           term(*c.condition, Place::Context);
+          if (f.kind == FormulaKind::For) printInQuery(*c.condition);
           body(c.body);
         }
         if (f.elseBody) body(*f.elseBody);
@@ -206,6 +207,21 @@ class Checker {
       case FormulaKind::Sequence:  // only inside forks: the builder inlines the others
         for (const Formula& operand : f.operands) formula(operand);
         return;
+    }
+  }
+
+  // A `for` loop finds its query's solutions when it starts; Jason finds
+  // each as it iterates, so a .print there would print in another order.
+  void printInQuery(const Term& t) {
+    if (const auto* b = t.as<Binary>(); b && (b->op == BinaryOp::And || b->op == BinaryOp::Or)) {
+      printInQuery(*b->lhs);
+      printInQuery(*b->rhs);
+    } else if (const auto* u = t.as<Unary>(); u && u->op == UnaryOp::Not) {
+      printInQuery(*u->operand);
+    } else if (const auto* l = t.as<Literal>(); l && l->isInternalAction() && isPrint(l->functor)) {
+      unsupported(l->range, "'" + l->functor + "' in a 'for' query",
+                  "the loop finds its solutions when it starts, Jason as it iterates, so the lines would come in "
+                  "another order");
     }
   }
 
@@ -278,9 +294,10 @@ class Checker {
         }
       } else if (l.isInternalAction()) {
         if (!internalAction(l)) return;
-        // The actions on lists and terms are goals there as in Jason;
-        // the others act (print, fail, stop).
-        if (place == Place::Context && !findCompiledAction(l.functor)) {
+        // The actions on lists and terms are goals there as in Jason, and
+        // so are .print and .println (which print when the search reaches
+        // them); .fail and .stopMAS would act.
+        if (place == Place::Context && !findCompiledAction(l.functor) && !isPrint(l.functor)) {
           unsupported(l.range, "internal action '" + l.functor + "' in a context or rule",
                       "contexts are evaluated while a plan is chosen and must not act");
           return;

@@ -137,6 +137,13 @@ struct CompiledAction {
   bool needsValue(std::size_t k, std::size_t count) const;
 };
 
+// .print or .println, which print one line each (runtime/src/format.c).
+inline bool isPrint(std::string_view name) { return name == ".print" || name == ".println"; }
+
+// The id after the compiled actions': .print or .println as a rule body's
+// goal (runtime/src/rt.h, aslc_agent_action).
+inline constexpr std::uint32_t kPrintGoalId = 0xFFFF;
+
 // The internal actions compiled to runtime calls (not .print, .fail,
 // .stopMAS, which are steps of their own), or null.
 const CompiledAction* findCompiledAction(std::string_view name);

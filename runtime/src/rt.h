@@ -215,7 +215,8 @@ typedef struct aslc_program aslc_program;
 #define ASLC_NO_APPLICABLE_PLAN (-2)
 int32_t aslc_agent_select(const aslc_program *p, uint32_t trigger, const aslc_cell *args, aslc_frame *out);
 /* Internal action `id` of a rule body (frontend/StandardLibrary.cpp's
- * compiled actions, numbered in its order) on `count` argument patterns
+ * compiled actions, numbered in its order; 0xFFFF: .print and .println,
+ * which print a line and hold once) on `count` argument patterns
  * over `vars`: as aslc_rt_ia_NAME_next (library.c), `*state` 0 for the
  * first solution and where the next is, or 0 after the last; an action
  * with one solution leaves it 0. A switch that calls the entries of the

@@ -89,17 +89,18 @@ TEST(ProfileCheck, RejectsUnknownInternalActions) {
   EXPECT_EQ(p->consumer[1].message, "unknown internal action '.frobnicate'");
 }
 
-// Even a supported internal action may not appear in a context or rule.
+// An internal action that acts (.fail, .stopMAS) may not appear in a
+// context or rule; the actions on lists and terms and .print may.
 TEST(ProfileCheck, InternalActionInContextOrRule) {
-  auto p = check("r :- .print(y).\n+!g : .print(x) <- true.\n");
+  auto p = check("r :- .fail.\n+!g : .stopMAS <- true.\ns :- .print(y) & .member(a, [a]).\n");
   ASSERT_EQ(p->consumer.size(), 2u) << test::dump(p->consumer);
   EXPECT_EQ(p->consumer[0].id, DiagId::UnsupportedConstruct);
   EXPECT_EQ(p->consumer[0].message,
-            "internal action '.print' in a context or rule is not supported by the embedded profile: "
+            "internal action '.fail' in a context or rule is not supported by the embedded profile: "
             "contexts are evaluated while a plan is chosen and must not act");
-  EXPECT_EQ(p->span(p->consumer[0].range), "1:6-1:15");
+  EXPECT_EQ(p->span(p->consumer[0].range), "1:6-1:11");
   EXPECT_EQ(p->consumer[1].id, DiagId::UnsupportedConstruct);
-  EXPECT_EQ(p->span(p->consumer[1].range), "2:7-2:16");
+  EXPECT_EQ(p->span(p->consumer[1].range), "2:7-2:14");
 }
 
 // Profile errors come in source order, like every other diagnostic, even

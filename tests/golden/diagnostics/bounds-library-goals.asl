@@ -6,7 +6,7 @@
 !go(3).
 +!go(N) <- for (.range(I, 1, N)) { .print(I) }; for (.member(X, [a, b])) { .print(X) }; !count([a, b]).
 +!count(L) <- .length(L, M); for (.range(I, 1, M)) { .print(I) }.
-// expected-error@-1:42 {{the solutions of '.range' have no bound}}
+// expected-error@-1:35 {{the solutions of '.range' have no bound}}
 !step.
 +!step : .range(I, 1, 5, 0) & I > 2 <- .print(I).
 // expected-error@-1:10 {{the solutions of '.range' have no bound}}

@@ -13,3 +13,8 @@
 // expected-error@-1:12 {{internal action '.concat' with 1 argument is not supported by the embedded profile: not implemented yet (the form with 2 or more arguments is compiled)}}
 +!ctx : .member(X) <- .print(X).
 // expected-error@-1:9 {{internal action '.member' takes 2 arguments, not 1}}
+// .print is a goal of contexts and rules, but not of a `for` query, whose
+// solutions are found before the loop starts.
+!printed.
++!printed <- for (.member(X, [a]) & .print(X)) { .print(X) }.
+// expected-error@-1:37 {{'.print' in a 'for' query is not supported}}

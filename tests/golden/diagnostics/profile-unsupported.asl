@@ -39,8 +39,8 @@ count(0).
 // expected-error@-2:20 {{the belief operator '--' is not supported}}
 +!user <- mylib.uptime(S).
 // expected-error@-1:11 {{the user-defined internal action 'mylib.uptime' is not supported}}
-+!ctx : .print(x) <- true.
-// expected-error@-1:9 {{internal action '.print' in a context or rule is not supported}}
++!ctx : .stopMAS <- true.
+// expected-error@-1:9 {{internal action '.stopMAS' in a context or rule is not supported}}
 -?where(_) <- true.
 // expected-error@-1:1 {{a test-goal failure plan '-?where(_)' is not supported by the embedded profile: not implemented yet}}
 +!er <: done <- true.
