@@ -100,7 +100,7 @@ TEST(ProfileCheck, InternalActionInContextOrRule) {
             "contexts are evaluated while a plan is chosen and must not act");
   EXPECT_EQ(p->span(p->consumer[0].range), "1:6-1:11");
   EXPECT_EQ(p->consumer[1].id, DiagId::UnsupportedConstruct);
-  EXPECT_EQ(p->span(p->consumer[1].range), "2:7-2:14");
+  EXPECT_EQ(p->span(p->consumer[1].range), "2:7-2:15");
 }
 
 // Profile errors come in source order, like every other diagnostic, even
@@ -109,7 +109,7 @@ TEST(ProfileCheck, InternalActionInContextOrRule) {
 // and plans list by list, so a rule's error on line 2 is reported before a
 // plan's error on line 1.
 TEST(ProfileCheck, DiagnosticsInSourceOrder) {
-  auto p = check("+!g : .print(x) <- true.\nr :- .print(y).\n");
+  auto p = check("+!g : .stopMAS <- true.\nr :- .fail.\n");
   ASSERT_EQ(p->consumer.size(), 2u) << test::dump(p->consumer);
   EXPECT_EQ(p->lines(), (std::vector<std::uint32_t>{1, 2}));
 }
