@@ -448,7 +448,11 @@ static int32_t list_argument(const aslc_program *p, const aslc_cell *args, uint3
  * Jason's order, that unifies with the first argument; [] comes last.
  * sublist: from each start, the longest first ([a,b,c], [a,b], [a], [b,c],
  * [b], [c], []); prefix: [a,b,c], [a,b], [a], []; suffix: [a,b,c], [b,c],
- * [c], []. `*state` is the number of the part to try next, in that order. */
+ * [c], []. For .sublist `*state` is the part to try next, its start times
+ * SUBLIST_STARTS plus how much shorter than the longest from there it is
+ * (the start n: []); for .prefix and .suffix, how many parts are behind. */
+#define SUBLIST_STARTS 32u
+
 uint32_t aslc_rt_ia_sublist_next(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
                                  aslc_trail *trail, uint32_t *state) {
   (void)count;
@@ -456,16 +460,18 @@ uint32_t aslc_rt_ia_sublist_next(const aslc_program *p, const aslc_cell *args, u
   const aslc_cell *items[MAX_ELEMENTS];
   int32_t n = list_argument(p, args, 1, vars, l, items);
   if (n < 0) return 0;
-  uint32_t part = 0, parts = (uint32_t)(n * (n + 1) / 2) + 1; /* the last is [] */
-  for (int32_t from = 0; from < n; ++from) {
+  int32_t from = (int32_t)(*state / SUBLIST_STARTS), shorter = (int32_t)(*state % SUBLIST_STARTS);
+  for (; from < n; ++from, shorter = 0) {
     ASLC_LOOP_CONSTANT(MAX_ELEMENTS);
-    for (int32_t to = n; to > from; --to) {
+    for (int32_t to = n - shorter; to > from; --to) {
       ASLC_LOOP_CONSTANT(MAX_ELEMENTS);
-      if (part++ < *state) continue;
-      if (bind_slice(p, args, items, from, to, out, vars, trail)) return solution(state, part, parts);
+      if (!bind_slice(p, args, items, from, to, out, vars, trail)) continue;
+      /* Next: the same start one shorter, or the next start (n: []). */
+      *state = to - 1 > from ? (uint32_t)from * SUBLIST_STARTS + (uint32_t)(n - to + 1) : (uint32_t)(from + 1) * SUBLIST_STARTS;
+      return 1;
     }
   }
-  return bind_slice(p, args, items, 0, 0, out, vars, trail) && solution(state, parts, parts);
+  return bind_slice(p, args, items, 0, 0, out, vars, trail) && solution(state, 0, 0);
 }
 FIRST_SOLUTION(sublist)
 
