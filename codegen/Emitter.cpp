@@ -1123,25 +1123,36 @@ class Emitter {
   // switch over the functions it calls, each a direct call of its runtime
   // entry point, so that only those are linked (and the latency analysis
   // sees only them); none for a program that calls none.
-  void emitFunctions() {
-    std::set<std::uint32_t> called;
+  // The values of the pool's cells of one tag: the ids a dispatcher serves.
+  std::set<std::uint32_t> poolValues(CellTag tag) const {
+    std::set<std::uint32_t> values;
     for (const Cell& c : m_.pool) {
-      if (c.tag == kFunction) called.insert(c.value);
+      if (c.tag == tag) values.insert(c.value);
     }
-    std::vector<Type*> entryParams = {ptr_, ptr_, ptr_, ptr_, ptr_};  // p, args, list, vars, out
-    Function* dispatcher = define("aslc_agent_function", i32_, {ptr_, i32_, ptr_, ptr_, ptr_, ptr_}, true);
-    IRBuilder<>::InsertPointGuard guard(b_);
-    auto* entry = BasicBlock::Create(c_, "entry", dispatcher);
-    auto* none = BasicBlock::Create(c_, "none", dispatcher);
+    return values;
+  }
+
+  // A dispatcher `uint32_t name(program, id, ...)`: a switch over the id
+  // (its second parameter) with `cases` cases to add; any other id returns 0.
+  SwitchInst* defineDispatcher(const char* name, std::vector<Type*> params, std::size_t cases, Function*& out) {
+    out = define(name, i32_, std::move(params), true);
+    auto* entry = BasicBlock::Create(c_, "entry", out);
+    auto* none = BasicBlock::Create(c_, "none", out);
     b_.SetInsertPoint(none);
     b_.CreateRet(u32(0));  // no other id is in the program's pool
     b_.SetInsertPoint(entry);
+    return b_.CreateSwitch(out->getArg(1), none, static_cast<unsigned>(cases));
+  }
+
+  void emitFunctions() {
+    std::set<std::uint32_t> called = poolValues(kFunction);
+    std::vector<Type*> entryParams = {ptr_, ptr_, ptr_, ptr_, ptr_};  // p, args, list, vars, out
+    IRBuilder<>::InsertPointGuard guard(b_);
+    Function* dispatcher = nullptr;
+    SwitchInst* sw = defineDispatcher("aslc_agent_function", {ptr_, i32_, ptr_, ptr_, ptr_, ptr_}, called.size(), dispatcher);
     auto* arg = dispatcher->arg_begin();
-    Value* program = arg++;
-    Value* id = arg++;
-    std::vector<Value*> forwarded = {program};
-    for (; arg != dispatcher->arg_end(); ++arg) forwarded.push_back(arg);
-    SwitchInst* sw = b_.CreateSwitch(id, none, static_cast<unsigned>(called.size()));
+    std::vector<Value*> forwarded = {arg++};
+    for (++arg; arg != dispatcher->arg_end(); ++arg) forwarded.push_back(arg);
     for (std::uint32_t f : called) {
       auto* body = BasicBlock::Create(c_, "fn", dispatcher);
       sw->addCase(cast<ConstantInt>(u32(f)), body);
@@ -1155,23 +1166,14 @@ class Emitter {
   // over the actions they use, each a direct call of its runtime entry
   // (the _next one of an action that enumerates), as emitFunctions does.
   void emitActions() {
-    std::set<std::uint32_t> used;
-    for (const Cell& c : m_.pool) {
-      if (c.tag == kAction) used.insert(c.value);
-    }
-    Function* dispatcher = define("aslc_agent_action", i32_, {ptr_, i32_, ptr_, i32_, ptr_, ptr_, ptr_}, true);
-    // Not inlined into the solver: the actions' terms on the stack would
-    // make its frame one whose epilogue the stack analysis does not follow.
-    dispatcher->addFnAttr(Attribute::NoInline);
+    std::set<std::uint32_t> used = poolValues(kAction);
     IRBuilder<>::InsertPointGuard guard(b_);
-    auto* entry = BasicBlock::Create(c_, "entry", dispatcher);
-    auto* none = BasicBlock::Create(c_, "none", dispatcher);
-    b_.SetInsertPoint(none);
-    b_.CreateRet(u32(0));  // no other id is in the program's pool
-    b_.SetInsertPoint(entry);
+    Function* dispatcher = nullptr;
+    SwitchInst* sw = defineDispatcher("aslc_agent_action", {ptr_, i32_, ptr_, i32_, ptr_, ptr_, ptr_}, used.size(), dispatcher);
+    // Not inlined into the solver, which keeps the actions' terms off its frame.
+    dispatcher->addFnAttr(Attribute::NoInline);
     std::vector<Value*> args;
     for (Argument& a : dispatcher->args()) args.push_back(&a);
-    SwitchInst* sw = b_.CreateSwitch(args[1], none, static_cast<unsigned>(used.size()));
     for (std::uint32_t id : used) {
       auto* body = BasicBlock::Create(c_, "action", dispatcher);
       sw->addCase(cast<ConstantInt>(u32(id)), body);
