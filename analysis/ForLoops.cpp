@@ -16,13 +16,13 @@ using namespace ast;
 namespace {
 
 // The most solutions a query has: a belief literal one per belief held, a
-// rule the sum over its clauses and beliefs, a conjunction the product, a
-// disjunction the sum. Unknown (nullopt) through
-// recursive rules or beyond kMaxForSolutions.
+// rule the sum over its clauses and beliefs, an internal action what
+// LibrarySolutions says, a conjunction the product, a disjunction the sum.
+// Unknown (nullopt) through recursive rules or beyond kMaxForSolutions.
 class Counter {
  public:
-  Counter(const Program& program, const std::vector<BeliefBound>& beliefs)
-      : agent_(program.agent()), rules_(rulesOf(program.agent())) {
+  Counter(const Program& program, const std::vector<BeliefBound>& beliefs, const LibrarySolutions& library)
+      : agent_(program.agent()), rules_(rulesOf(program.agent())), library_(library) {
     for (const BeliefBound& b : beliefs) held_[b.signature] = b.count;
   }
 
@@ -35,6 +35,10 @@ class Counter {
     const auto* l = q.as<Literal>();
     if (!l || l->functorKind == FunctorKind::True) return 1;  // a relation, `not`, `true`
     if (l->functorKind == FunctorKind::False) return 0;
+    if (l->isInternalAction()) {
+      auto it = library_.find(l);
+      return it == library_.end() ? std::nullopt : capped(it->second);
+    }
     auto sig = signatureOf(*l);
     if (!sig) return std::nullopt;
     // A belief matches once per way its annotations unify with the query's.
@@ -75,6 +79,7 @@ class Counter {
   }
   const Agent& agent_;
   std::map<Signature, std::vector<std::size_t>> rules_;
+  const LibrarySolutions& library_;
   std::map<Signature, unsigned> held_;
   std::set<Signature> active_;
   std::optional<std::map<Signature, unsigned>> mostAnnotations_;
@@ -150,11 +155,15 @@ std::vector<const Literal*> countCalls(const Plan& plan) {
 
 std::optional<std::uint64_t> querySolutions(const Term& query, const Program& program,
                                             const std::vector<BeliefBound>& beliefs) {
-  return Counter(program, beliefs).solutions(query);
+  // The term widths, which size a .findall's result, come before the
+  // solutions of internal-action goals (which need them): such a goal in Q
+  // has no bound here.
+  static const LibrarySolutions kNoGoals;
+  return Counter(program, beliefs, kNoGoals).solutions(query);
 }
 
 std::vector<ForLoop> forLoops(const Plan& plan, const FrameLayout& frame, const Program& program,
-                              const std::vector<BeliefBound>& beliefs) {
+                              const std::vector<BeliefBound>& beliefs, const LibrarySolutions& library) {
   std::vector<ForLoop> loops;
   if (!plan.body) return loops;
   std::vector<const Formula*> all;
@@ -170,7 +179,7 @@ std::vector<ForLoop> forLoops(const Plan& plan, const FrameLayout& frame, const 
   forEachVariable(*plan.trigger.literal, add);
   if (plan.context) forEachVariable(*plan.context, add);
   outsideLoops(*plan.body, add);
-  Counter counter(program, beliefs);
+  Counter counter(program, beliefs, library);
   unsigned offset = frame.cells;
   forEachFor(*plan.body, [&](const Formula& f) {
     // Bound before the loop: used before it outside the loops, or earlier in

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analysis/Bounds.h"
+#include "analysis/LibraryGoals.h"
 
 namespace aslc::analysis {
 
@@ -30,8 +31,8 @@ struct ForLoop {
 };
 
 // The most solutions `query` has (a context's formula): see ForLoop's
-// capacity; none through recursive rules or beyond kMaxForSolutions. A
-// .findall's result is sized from it.
+// capacity; none through recursive rules, internal-action goals or beyond
+// kMaxForSolutions. A .findall's result is sized from it.
 std::optional<std::uint64_t> querySolutions(const ast::Term& query, const Program& program,
                                             const std::vector<BeliefBound>& beliefs);
 
@@ -43,8 +44,9 @@ std::vector<const ast::Literal*> countCalls(const ast::Term& term);
 std::vector<const ast::Literal*> countCalls(const ast::Plan& plan);
 
 // The plan's loops in source order; the first starts after the variables
-// of `frame` (the plan's layout, whose rooms the solutions keep).
+// of `frame` (the plan's layout, whose rooms the solutions keep). An
+// internal action in a loop's query has the solutions `library` gives it.
 std::vector<ForLoop> forLoops(const ast::Plan& plan, const FrameLayout& frame, const Program& program,
-                              const std::vector<BeliefBound>& beliefs);
+                              const std::vector<BeliefBound>& beliefs, const LibrarySolutions& library);
 
 }  // namespace aslc::analysis

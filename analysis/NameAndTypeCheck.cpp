@@ -464,6 +464,8 @@ class Checker {
       return;
     }
     if (const auto* l = t.as<Literal>()) {
+      // An internal action is a goal as in a body.
+      if (l->isInternalAction()) return action(*l, env);
       beliefRead(*l, env, false);
       return;
     }

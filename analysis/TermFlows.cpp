@@ -192,6 +192,8 @@ class Collector : public BindingVisitor {
       }
     } else if (const auto* u = t.as<Unary>()) {
       if (u->op == UnaryOp::Not) conditionParts(*u->operand, bound);
+    } else if (const auto* l = t.as<Literal>(); l && l->isInternalAction()) {
+      libraryCall(*l, bound);
     } else {
       use(Flow::Belief, t, false, bound);
     }
@@ -218,22 +220,25 @@ class Collector : public BindingVisitor {
       case FormulaKind::RemoveBeliefNewFocus: use(Flow::Belief, *t, false, bound, true); return;
       case FormulaKind::Constraint: conditionParts(*t, bound); return;
       case FormulaKind::Action:
-        if (const auto* l = t->as<Literal>(); l && l->isInternalAction()) {
-          const CompiledAction* a = findCompiledAction(l->functor);
-          if (l->functor == ".abolish" && l->args.size() == 1) {
-            use(Flow::Belief, *l->args[0], false, bound, true);  // a pattern, as -b's
-            return;
-          }
-          for (std::size_t k = 0; k < l->args.size(); ++k) {
-            // A query is solved as a context is: its literals meet the beliefs.
-            if (a && a->query >= 0 && argumentAt(a->query, l->args.size()) == k) conditionParts(*l->args[k], bound);
-            else printed.push_back({l->args[k].get(), plan_});
-          }
-          if (a) libraryCalls.push_back({l, plan_, restrictedTo(bound, *l)});
-        }
+        if (const auto* l = t->as<Literal>(); l && l->isInternalAction()) libraryCall(*l, bound);
         return;
       default: return;
     }
+  }
+
+  // An internal action builds its arguments; a compiled one binds its outputs.
+  void libraryCall(const Literal& l, const Names& bound) {
+    const CompiledAction* a = findCompiledAction(l.functor);
+    if (l.functor == ".abolish" && l.args.size() == 1) {
+      use(Flow::Belief, *l.args[0], false, bound, true);  // a pattern, as -b's
+      return;
+    }
+    for (std::size_t k = 0; k < l.args.size(); ++k) {
+      // A query is solved as a context is: its literals meet the beliefs.
+      if (a && a->query >= 0 && argumentAt(a->query, l.args.size()) == k) conditionParts(*l.args[k], bound);
+      else printed.push_back({l.args[k].get(), plan_});
+    }
+    if (a) libraryCalls.push_back({&l, plan_, restrictedTo(bound, l)});
   }
 
   // A query of a predicate with rules meets its rules' answers (and its

@@ -126,11 +126,27 @@ struct CompiledAction {
   // An argument compiled as a query, as a context is (.findall's second,
   // .count's first): the action runs over all its solutions.
   std::int8_t query = -1;
+  // Jason enumerates several solutions on backtracking (its execute returns
+  // an iterator): the runtime also has aslc_rt_ia_NAME_next, which resumes
+  // the enumeration (runtime/src/library.c). Contexts, conditions and rule
+  // bodies retry it; a plan body takes the first solution, as Jason does.
+  bool enumerates = false;
+
+  // Its number in compiledActions(): the id a rule body's goal names
+  // (runtime/src/rt.h, aslc_agent_action).
+  std::uint32_t id() const;
 
   bool isOutput(std::size_t k, std::size_t count) const;
   // Whether argument k needs a value where the action runs.
   bool needsValue(std::size_t k, std::size_t count) const;
 };
+
+// .print or .println, which print one line each (runtime/src/format.c).
+inline bool isPrint(std::string_view name) { return name == ".print" || name == ".println"; }
+
+// The id after the compiled actions': .print or .println as a rule body's
+// goal (runtime/src/rt.h, aslc_agent_action).
+inline constexpr std::uint32_t kPrintGoalId = 0xFFFF;
 
 // The internal actions compiled to runtime calls (not .print, .fail,
 // .stopMAS and .abolish, which are steps of their own), or null.
