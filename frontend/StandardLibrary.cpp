@@ -273,6 +273,8 @@ constexpr ActionOutput kCollected[] = {{2, R::Collected, 0}};           // .find
 constexpr ActionOutput kCount[] = {{1, R::One}};                        // .count(Q, N)
 
 // Sorted by name. The arities Jason accepts are in tests/jason/stdlib-actions-args.txt.
+// Fields in CompiledAction's order: name, Jason's arities, the compiled ones,
+// runtime, outputs, test, pattern, newString, query, enumerates.
 constexpr CompiledAction kCompiled[] = {
     {".atom", 1, 1, 1, 1, "aslc_rt_ia_atom", {}, true},
     {".concat", 0, kAnyArgs, 2, kAnyArgs, "aslc_rt_ia_concat", kJoined, false, -1, 0},
@@ -287,19 +289,19 @@ constexpr CompiledAction kCompiled[] = {
     {".list", 1, 1, 1, 1, "aslc_rt_ia_list", {}, true},
     {".literal", 1, 1, 1, 1, "aslc_rt_ia_literal", {}, true},
     {".max", 2, 3, 2, 2, "aslc_rt_ia_max", kElementOfFirst},
-    {".member", 2, 2, 2, 2, "aslc_rt_ia_member", kMember, false, -1, -1, true},
+    {".member", 2, 2, 2, 2, "aslc_rt_ia_member", kMember, false, -1, -1, -1, true},
     {".min", 2, 3, 2, 2, "aslc_rt_ia_min", kElementOfFirst},
-    {".nth", 3, 3, 3, 3, "aslc_rt_ia_nth", kNth, false, -1, 1, true},
+    {".nth", 3, 3, 3, 3, "aslc_rt_ia_nth", kNth, false, -1, 1, -1, true},
     {".number", 1, 1, 1, 1, "aslc_rt_ia_number", {}, true},
-    {".prefix", 2, 2, 2, 2, "aslc_rt_ia_prefix", kSublist, false, -1, 1, true},
-    {".range", 3, 4, 3, 4, "aslc_rt_ia_range", kFirstNumber, false, -1, -1, true},
+    {".prefix", 2, 2, 2, 2, "aslc_rt_ia_prefix", kSublist, false, -1, 1, -1, true},
+    {".range", 3, 4, 3, 4, "aslc_rt_ia_range", kFirstNumber, false, -1, -1, -1, true},
     {".reverse", 2, 2, 2, 2, "aslc_rt_ia_reverse", kPartOfFirst, false, -1, 0},
     {".setof", 3, 3, 3, 3, "aslc_rt_bag_set", kCollected, false, -1, -1, 1},
     {".sort", 2, 2, 2, 2, "aslc_rt_ia_sort", kPartOfFirst},
     {".string", 1, 1, 1, 1, "aslc_rt_ia_string", {}, true},
     {".structure", 1, 1, 1, 1, "aslc_rt_ia_structure", {}, true},
-    {".sublist", 2, 2, 2, 2, "aslc_rt_ia_sublist", kSublist, false, -1, 1, true},
-    {".suffix", 2, 2, 2, 2, "aslc_rt_ia_suffix", kSublist, false, -1, 1, true},
+    {".sublist", 2, 2, 2, 2, "aslc_rt_ia_sublist", kSublist, false, -1, 1, -1, true},
+    {".suffix", 2, 2, 2, 2, "aslc_rt_ia_suffix", kSublist, false, -1, 1, -1, true},
     {".union", 3, 3, 3, 3, "aslc_rt_ia_union", kJoined},
 };
 

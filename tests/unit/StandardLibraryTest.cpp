@@ -269,5 +269,18 @@ TEST(StandardLibrary, TheLanguageDocumentListsEveryEntryWithItsStatus) {
   }
 }
 
+// The table's positional fields say what Jason's classes do: exactly the
+// actions whose execute returns an iterator enumerate, and exactly the
+// belief-base queries take a query argument.
+TEST(StandardLibrary, EnumeratingAndQueryActionsAreJasons) {
+  std::set<std::string> enumerating, queries;
+  for (const CompiledAction& a : compiledActions()) {
+    if (a.enumerates) enumerating.insert(std::string(a.name));
+    if (a.query >= 0) queries.insert(std::string(a.name));
+  }
+  EXPECT_EQ(enumerating, (std::set<std::string>{".member", ".nth", ".prefix", ".range", ".sublist", ".suffix"}));
+  EXPECT_EQ(queries, (std::set<std::string>{".count", ".findall", ".setof"}));
+}
+
 }  // namespace
 }  // namespace aslc
