@@ -43,6 +43,8 @@ constexpr std::uint64_t runQueueBytes(std::uint64_t intentions) {
   return (2 * intentions + kAlignment - 1) / kAlignment * kAlignment;
 }
 constexpr std::uint64_t beliefSlotBytes(std::uint64_t cells) { return cells * kCellBytes; }
+// An agent that calls `.wait`: a 64-bit wake time per intention slot.
+inline constexpr std::uint64_t kWakeTimeBytes = 8;
 // A predicate with rules counts its initial beliefs in each group after
 // the first (analysis/Rules.h, BeliefOrder), 32 bits each, after its beliefs.
 inline constexpr std::uint64_t kBeliefGroupBytes = 4;
@@ -92,6 +94,8 @@ struct Bounds {
   LibrarySolutions librarySolutions;
   std::vector<BeliefBound> beliefs;
   unsigned beliefsTotal = 0;
+  // Some plan calls `.wait`: each intention slot keeps the time its wait ends.
+  bool waits = false;
   std::vector<StructureSize> ram;
   std::uint64_t ramBytes = 0;
   std::size_t statesExplored = 0;

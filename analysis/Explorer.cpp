@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <deque>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -40,6 +41,7 @@ struct State {
   // deque allocates a block even for one element (both stay short).
   std::vector<Event> events;
   std::vector<Intention> queue;  // runnable intentions, head first
+  std::vector<Intention> waiting;  // in `.wait`, oldest first
   bool halted = false;          // .stopMAS, or a fault: a full event queue
   std::vector<std::uint8_t> percepts;  // per percept with plans: 0 unknown, 1 false, 2 true
 
@@ -60,6 +62,8 @@ struct State {
     }
     w.push_back(static_cast<u16>(queue.size()));
     for (const Intention& i : queue) intention(i);
+    w.push_back(static_cast<u16>(waiting.size()));
+    for (const Intention& i : waiting) intention(i);
   }
 
   // The inverse of encode(): the frontier keeps states encoded (a tenth of
@@ -91,6 +95,8 @@ struct State {
     }
     s.queue.resize(next());
     for (Intention& i : s.queue) i = intention();
+    s.waiting.resize(next());
+    for (Intention& i : s.waiting) i = intention();
     return s;
   }
 };
@@ -224,6 +230,33 @@ struct Explorer::Impl {
   }
 
   // ---------------------------------------------------------------- a cycle
+
+  // Waits may end at the start of any cycle, several at once, and the
+  // runtime puts them back in the order of their slots, which the model
+  // does not know: every ordered choice of waiting intentions wakes.
+  std::vector<State> wake(const State& s) {
+    std::vector<State> out{s};
+    if (s.waiting.empty()) return out;
+    std::vector<std::size_t> chosen;
+    std::function<void(const State&)> extend = [&](const State& from) {
+      for (std::size_t k = 0; k < s.waiting.size(); ++k) {
+        if (std::find(chosen.begin(), chosen.end(), k) != chosen.end()) continue;
+        chosen.push_back(k);
+        State t = from;
+        continueWith(t, Intention(s.waiting[k]));
+        State done = t;
+        done.waiting.clear();
+        for (std::size_t j = 0; j < s.waiting.size(); ++j) {
+          if (std::find(chosen.begin(), chosen.end(), j) == chosen.end()) done.waiting.push_back(s.waiting[j]);
+        }
+        out.push_back(std::move(done));
+        extend(t);
+        chosen.pop_back();
+      }
+    };
+    extend(s);
+    return out;
+  }
 
   // A percept may change in any cycle; its events alternate (+p after a
   // time without p, -p after a time with it).
@@ -371,9 +404,15 @@ struct Explorer::Impl {
       case StepKind::Print:
         emit(succeed);
         return;
+      case StepKind::Library:
+        if (step.waits) {
+          emit([&](State& t) { t.waiting.push_back(advanced()); });
+          emit(failHere);  // not a number
+          return;
+        }
+        [[fallthrough]];
       case StepKind::Action:
       case StepKind::Constraint:
-      case StepKind::Library:
         emit(succeed);
         emit(failHere);
         return;
@@ -481,6 +520,8 @@ struct Explorer::Impl {
       }
     };
     for (const Intention& i : s.queue) look(i);
+    for (const Intention& i : s.waiting) look(i);
+    intentions += static_cast<unsigned>(s.waiting.size());
     for (const Event& e : s.events) {
       if (e.internal) {
         ++intentions;
@@ -493,6 +534,7 @@ struct Explorer::Impl {
       result.intentions = intentions;
       result.intentionOrigins.clear();
       for (const Intention& i : s.queue) result.intentionOrigins.push_back(i.origin);
+      for (const Intention& i : s.waiting) result.intentionOrigins.push_back(i.origin);
       for (const Event& e : s.events) {
         if (e.internal) result.intentionOrigins.push_back(e.owner.origin);
       }
@@ -651,16 +693,18 @@ Exploration Explorer::run(const ExplorationLimits& limits) {
     State s = State::decode(seen.at(frontier.front()), perceptCount);
     frontier.pop_front();
     if (s.halted) continue;
-    for (State& perceived : impl.perceive(s)) {
-      if (!impl.measure(perceived, limits)) continue;
-      std::vector<State> afterEvent;
-      impl.eventStep(std::move(perceived), afterEvent);
-      for (State& a : afterEvent) {
-        if (!impl.measure(a, limits)) continue;
-        std::vector<State> afterStep;
-        impl.intentionStep(std::move(a), afterStep);
-        for (State& b : afterStep) {
-          if (impl.measure(b, limits)) remember(b);
+    for (State& woken : impl.wake(s)) {
+      for (State& perceived : impl.perceive(woken)) {
+        if (!impl.measure(perceived, limits)) continue;
+        std::vector<State> afterEvent;
+        impl.eventStep(std::move(perceived), afterEvent);
+        for (State& a : afterEvent) {
+          if (!impl.measure(a, limits)) continue;
+          std::vector<State> afterStep;
+          impl.intentionStep(std::move(a), afterStep);
+          for (State& b : afterStep) {
+            if (impl.measure(b, limits)) remember(b);
+          }
         }
       }
     }

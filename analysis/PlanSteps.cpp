@@ -44,7 +44,7 @@ class Compiler {
           else if (l->functor == ".stopMAS") emit(StepKind::Halt, f);
           else if (l->functor == ".abolish" && l->args.size() == 1)
             emit(StepKind::Abolish, f, key(TriggerOp::Remove, TriggerType::Belief, *l->args[0]));
-          else if (findCompiledAction(l->functor)) emit(StepKind::Library, f);
+          else if (const CompiledAction* a = findCompiledAction(l->functor)) emit(StepKind::Library, f).waits = a->suspends;
           else if (std::uint8_t drops = dropBitsOf(l->functor)) emit(StepKind::Drop, f).drops = drops;
           else emit(StepKind::Print, f);
         } else {

@@ -56,6 +56,9 @@ struct Step {
   // unifies the finished goal with the formula that posted it).
   bool bindsBack = false;
   std::uint8_t drops = 0;  // Drop: DropBits
+  // Library: `.wait`, whose intention waits, out of the run queue, until
+  // some later cycle wakes it.
+  bool waits = false;
 };
 
 struct PlanCode {

@@ -233,6 +233,7 @@ class Solver {
     const auto& args = c.call->args;
     for (const ActionOutput& o : action->outputs) {
       std::size_t k = argumentAt(o.argument, args.size());
+      if (k >= args.size()) continue;  // a position this form lacks (`.random(X)`)
       unsigned cells = 1;
       switch (o.cells) {
         case ResultCells::One: break;

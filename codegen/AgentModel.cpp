@@ -66,6 +66,7 @@ class Lowerer {
     model_.intentionCapacity = bounds_.intentions;
     model_.stackCapacity = bounds_.stackDepth;
     model_.frameCells = bounds_.frameCells;
+    model_.waits = bounds_.waits;
     model_.ramBytes = bounds_.ramBytes;
     model_.solver = bounds_.solver;
     const Agent& agent = program_.agent();
@@ -875,7 +876,7 @@ std::vector<const InterfaceDecl*> perceptsPolled(const AgentModel& model) {
 }
 
 std::uint64_t StorageSizes::total() const {
-  std::uint64_t sum = state + events + runQueue + intentions + solver;
+  std::uint64_t sum = state + events + runQueue + intentions + solver + wakeTimes;
   for (std::uint64_t b : beliefs) sum += b;
   return sum;
 }
@@ -890,6 +891,7 @@ StorageSizes storageSizes(const AgentModel& m) {
   s.runQueue = runQueueBytes(m.intentionCapacity);
   s.intentions = m.intentionCapacity * intentionSlotBytes(m.stackCapacity, m.frameCells);
   s.solver = solverBytes(m.solver.cells, m.solver.nodes, m.solver.choices);
+  s.wakeTimes = m.waits ? m.intentionCapacity * kWakeTimeBytes : 0;
   for (const PredicateModel& p : m.predicates) {
     s.beliefs.push_back(p.capacity ? kBeliefCountBytes + p.capacity * beliefSlotBytes(p.cells) + p.groups * kBeliefGroupBytes
                                    : 0);

@@ -194,6 +194,7 @@ struct AgentModel {
   analysis::SolverSize solver;
   unsigned eventCapacity = 0, eventCells = 0;
   unsigned intentionCapacity = 0, stackCapacity = 0, frameCells = 0;
+  bool waits = false;  // some plan calls .wait: the intentions' wake times are stored
   std::uint64_t ramBytes = 0;  // the analysis' figure, which the storage must match
 };
 
@@ -211,6 +212,7 @@ std::vector<const InterfaceDecl*> perceptsPolled(const AgentModel& model);
 // object's .bss holds. Their total must be the analysis' ram_bytes.
 struct StorageSizes {
   std::uint64_t state, events, runQueue, intentions, solver;
+  std::uint64_t wakeTimes = 0;  // an agent that calls .wait
   std::vector<std::uint64_t> beliefs;  // per predicate
   std::uint64_t total() const;
 };

@@ -7,7 +7,7 @@ find_program(ASLC_LLVM_LINK NAMES llvm-link-19 llvm-link HINTS ${LLVM_TOOLS_BINA
 
 set(runtime_dir ${PROJECT_SOURCE_DIR}/runtime)
 set(runtime_sources ${runtime_dir}/src/cycle.c ${runtime_dir}/src/beliefs.c ${runtime_dir}/src/annotations.c ${runtime_dir}/src/terms.c ${runtime_dir}/src/math.c ${runtime_dir}/src/solver.c
-                    ${runtime_dir}/src/format.c ${runtime_dir}/src/library.c)
+                    ${runtime_dir}/src/format.c ${runtime_dir}/src/library.c ${runtime_dir}/src/clock.c)
 file(GLOB runtime_headers ${runtime_dir}/src/*.h ${runtime_dir}/include/aslc/*.h)
 
 # name: rp2040 or host; the flags pick the target's ABI. Two modules each:

@@ -117,6 +117,7 @@ class Emitter {
     runQueue_ = storage("run_queue", sizes.runQueue);
     intentions_ = storage("intentions", sizes.intentions);
     solver_ = storage("solver", sizes.solver);
+    wakeTimes_ = storage("wake_times", sizes.wakeTimes);
     for (std::size_t k = 0; k < m_.predicates.size(); ++k) {
       beliefStores_.push_back(storage("beliefs_" + std::to_string(k), sizes.beliefs[k]));
     }
@@ -820,6 +821,13 @@ class Emitter {
       }
       case StepKind::Library: {
         if (step.query) return emitCollect(step, s, pcPtr);
+        if (step.library->suspends) {
+          // uint32_t f(p, args, count, vars, intention): an outcome; the intention goes on after it.
+          Function* f = declare(std::string(step.library->runtime), i32_, {ptr_, ptr_, i32_, ptr_, i32_});
+          setPc(pcPtr, step.next);
+          b_.CreateRet(b_.CreateCall(f, {p, patternPtr(step.args), u32(step.args.count), s.vars, intention}));
+          return;
+        }
         // uint32_t f(p, args, count, vars, trail): 1 if it held (its outputs bound), else 0.
         Function* f = declare(std::string(step.library->runtime), i32_, {ptr_, ptr_, i32_, ptr_, ptr_});
         b_.CreateStore(u32(0), trailCount(s));
@@ -1164,6 +1172,7 @@ class Emitter {
         pool_, array("rules", ruleTy, rules), array("clauses", clauseTy, clauses), orNull(solver_),
         u32(m_.solver.cells), u32(m_.solver.nodes), u32(m_.solver.choices),
         array("sites", siteTy, sites), u32(m_.sites.size()), annotations(), u32(programFlags()),
+        orNull(wakeTimes_),
     };
     std::vector<Type*> types;
     for (Constant* f : fields) types.push_back(f->getType());
@@ -1173,11 +1182,24 @@ class Emitter {
 
   // rt.h's ASLC_PROGRAM_* facts.
   std::uint32_t programFlags() const {
-    constexpr std::uint32_t kEmptyPlans = 1u << 0, kFunctions = 1u << 1, kAtomic = 1u << 2;
+    constexpr std::uint32_t kEmptyPlans = 1u << 0, kFunctions = 1u << 1, kAtomic = 1u << 2, kRandom = 1u << 3;
     bool empty = std::any_of(m_.plans.begin(), m_.plans.end(), [](const PlanModel& p) { return p.steps.empty(); });
     bool calls = std::any_of(m_.pool.begin(), m_.pool.end(), [](const Cell& c) { return c.tag == kFunction; });
     bool atomic = std::any_of(m_.plans.begin(), m_.plans.end(), [](const PlanModel& p) { return p.atomic; });
-    return (empty ? kEmptyPlans : 0) | (calls ? kFunctions : 0) | (atomic ? kAtomic : 0);
+    return (empty ? kEmptyPlans : 0) | (calls ? kFunctions : 0) | (atomic ? kAtomic : 0) | (drawsRandom() ? kRandom : 0);
+  }
+
+  // The agent draws random numbers (.random, math.random) or seeds them.
+  bool drawsRandom() const {
+    for (const Cell& c : m_.pool) {
+      if (c.tag == kFunction && compiledFunctions()[c.value].runtimeName.starts_with("random")) return true;
+    }
+    for (const PlanModel& plan : m_.plans) {
+      for (const StepModel& step : plan.steps) {
+        if (step.library && (step.library->name == ".random" || step.library->name == ".set_random_seed")) return true;
+      }
+    }
+    return false;
   }
 
   // The program's function dispatcher (rt.h, aslc_agent_function): a
@@ -1299,6 +1321,8 @@ class Emitter {
   Value* sitePtr_ = nullptr;  // in run(): the frame's site field
   std::map<Function*, Value*> bags_;  // emitCollect's bag, per function
   GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr;
+  GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr,
+                 *wakeTimes_ = nullptr;
   std::vector<GlobalVariable*> beliefStores_;
   Function *rtInit_, *rtStep_, *rtStats_, *rtUnifyArgs_, *rtUnifyEvent_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,
       *rtPrint_, *rtBeliefMatch_, *rtAdd_, *rtRemove_, *rtReplace_, *rtPercept_, *rtPostGoal_,

@@ -406,7 +406,21 @@ class Checker {
                   "not implemented yet (the form with " + range(a->minArgs, a->maxArgs) + " is compiled)");
       return false;
     }
+    if (a->suspends && !numeric(*l.args[0])) {
+      unsupported(l.args[0]->range, "'" + l.functor + "' for an event or a formula",
+                  "not implemented yet; '" + l.functor + "(ms)', a number of milliseconds, is compiled");
+      return false;
+    }
     return true;
+  }
+
+  // Whether `t` may have a number as its value: a number, a variable, an
+  // arithmetic expression or a function call.
+  static bool numeric(const Term& t) {
+    if (t.as<Number>() || t.as<Variable>() || calledFunction(t)) return true;
+    if (const auto* u = t.as<Unary>()) return u->op != UnaryOp::Not;
+    const auto* b = t.as<Binary>();
+    return b && b->op >= BinaryOp::Add;
   }
 
   const SourceManager& sources_;

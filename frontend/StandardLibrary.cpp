@@ -35,7 +35,7 @@ constexpr LibraryEntry kEntries[] = {
     {".count", A, S::Compiled},
     {".create_agent", A, S::MultiAgent},
     {".current_intention", A, S::NotYet},
-    {".date", A, S::NotYet},
+    {".date", A, S::Compiled},
     {".delete", A, S::Compiled},
     {".desire", A, S::NotYet},
     {".df_deregister", A, S::MultiAgent},
@@ -111,7 +111,7 @@ constexpr LibraryEntry kEntries[] = {
     {".queue.head", A, S::NotYet},
     {".queue.remove", A, S::NotYet},
     {".queue.to_list", A, S::NotYet},
-    {".random", A, S::NotYet},
+    {".random", A, S::Compiled},
     {".range", A, S::Compiled},
     {".relevant_plan", A, S::FixedPlans},
     {".relevant_plans", A, S::FixedPlans},
@@ -134,7 +134,7 @@ constexpr LibraryEntry kEntries[] = {
     {".set.remove", A, S::NotYet},
     {".set.to_list", A, S::NotYet},
     {".set.union", A, S::NotYet},
-    {".set_random_seed", A, S::NotYet},
+    {".set_random_seed", A, S::Compiled},
     {".setof", A, S::Compiled},
     {".shuffle", A, S::NotYet},
     {".signal", A, S::NotYet},
@@ -149,13 +149,13 @@ constexpr LibraryEntry kEntries[] = {
     {".suspend", A, S::NotYet},
     {".suspended", A, S::NotYet},
     {".term2string", A, S::NotYet},
-    {".time", A, S::NotYet},
+    {".time", A, S::Compiled},
     {".type", A, S::NotYet},
     {".union", A, S::Compiled},
     {".upper_case", A, S::NotYet},
     {".verbose", A, S::NoHost},
     {".version", A, S::NotYet},
-    {".wait", A, S::NotYet},
+    {".wait", A, S::Compiled},
     {".count", F, S::Compiled, 1, 1},  // in plan bodies: frontend/ProfileCheck.cpp
     {".length", F, S::Compiled, 1, 1},
     {"math.abs", F, S::Compiled, 1, 1},
@@ -173,16 +173,14 @@ constexpr LibraryEntry kEntries[] = {
     {"math.median", F, S::Compiled, 1, 1},
     {"math.min", F, S::Compiled, 1, 2},
     {"math.pi", F, S::Compiled, 0, 0},
-    {"math.random", F, S::NotYet, 0, 1,
-     "the runtime has no source of random numbers yet (a hook of the program that links the agent would give one)"},
+    {"math.random", F, S::Compiled, 0, 1},
     {"math.round", F, S::Compiled, 1, 1},
     {"math.sin", F, S::Compiled, 1, 1},
     {"math.sqrt", F, S::Compiled, 1, 1},
     {"math.std_dev", F, S::Compiled, 1, 1},
     {"math.sum", F, S::Compiled, 1, 1},
     {"math.tan", F, S::Compiled, 1, 1},
-    {"system.time", F, S::NotYet, 0, 0,
-     "the runtime has no clock yet (a hook of the program that links the agent would give one)"},
+    {"system.time", F, S::Compiled, 0, 0},
 };
 
 using Args = FunctionArgs;
@@ -216,6 +214,10 @@ constexpr CompiledFunction kFunctions[] = {
     {"math.median", 1, 21, "median", Args::List, Result::Number},
     {"math.std_dev", 1, 22, "std_dev", Args::List, Result::Float},
     {".length", 1, 23, "length", Args::ListOrString, Result::Int},
+    // Time and chance (runtime/src/clock.c): a generator seeded by a hook, the clock's milliseconds.
+    {"math.random", 0, 24, "random", Args::None, Result::Float},
+    {"math.random", 1, 25, "random_scaled", Args::Number, Result::Float},
+    {"system.time", 0, 26, "time", Args::None, Result::Int},
 };
 
 }  // namespace
@@ -271,12 +273,17 @@ constexpr ActionOutput kFirstNumber[] = {{0, R::One}};                  // .rang
 constexpr ActionOutput kSublist[] = {{0, R::Part, 1}};                  // .sublist(S, L), .prefix, .suffix
 constexpr ActionOutput kCollected[] = {{2, R::Collected, 0}};           // .findall(T, Q, L), .setof(T, Q, L)
 constexpr ActionOutput kCount[] = {{1, R::One}};                        // .count(Q, N)
+constexpr ActionOutput kClock[] = {{0, R::One}, {1, R::One}, {2, R::One}, {-1, R::One}};  // .time(H, M, S[, MS]), .date
+// .random(X[, N]) binds X; .random(L, X[, N]) an element of L (the runtime
+// tells the forms apart by the first argument's value).
+constexpr ActionOutput kRandom[] = {{0, R::One}, {1, R::Element, 0}};
 
 // Sorted by name. The arities Jason accepts are in tests/jason/stdlib-actions-args.txt.
 constexpr CompiledAction kCompiled[] = {
     {".atom", 1, 1, 1, 1, "aslc_rt_ia_atom", {}, true},
     {".concat", 0, kAnyArgs, 2, kAnyArgs, "aslc_rt_ia_concat", kJoined, false, -1, 0},
     {".count", 2, 2, 2, 2, "aslc_rt_bag_count", kCount, false, -1, -1, 0},
+    {".date", 3, 3, 3, 3, "aslc_rt_ia_date", kClock},
     {".delete", 3, 4, 3, 4, "aslc_rt_ia_delete", kPartOfPrevious, false, 0, -2},
     {".difference", 3, 3, 3, 3, "aslc_rt_ia_difference", kPartOfFirst},
     {".empty", 1, 1, 1, 1, "aslc_rt_ia_empty", {}},
@@ -300,7 +307,21 @@ constexpr CompiledAction kCompiled[] = {
     {".structure", 1, 1, 1, 1, "aslc_rt_ia_structure", {}, true},
     {".sublist", 2, 2, 2, 2, "aslc_rt_ia_sublist", kSublist, false, -1, 1, true},
     {".suffix", 2, 2, 2, 2, "aslc_rt_ia_suffix", kSublist, false, -1, 1, true},
+    {".prefix", 2, 2, 2, 2, "aslc_rt_ia_prefix", kSublist, false, -1, 1},
+    {".random", 1, 3, 1, 3, "aslc_rt_ia_random", kRandom},
+    {".range", 3, 4, 3, 4, "aslc_rt_ia_range", kFirstNumber},
+    {".reverse", 2, 2, 2, 2, "aslc_rt_ia_reverse", kPartOfFirst, false, -1, 0},
+    {".set_random_seed", 0, kAnyArgs, 1, 1, "aslc_rt_ia_set_random_seed", {}},
+    {".sort", 2, 2, 2, 2, "aslc_rt_ia_sort", kPartOfFirst},
+    {".string", 1, 1, 1, 1, "aslc_rt_ia_string", {}, true},
+    {".structure", 1, 1, 1, 1, "aslc_rt_ia_structure", {}, true},
+    {".sublist", 2, 2, 2, 2, "aslc_rt_ia_sublist", kSublist, false, -1, 1},
+    {".suffix", 2, 2, 2, 2, "aslc_rt_ia_suffix", kSublist, false, -1, 1},
+    {".time", 3, 4, 3, 4, "aslc_rt_ia_time", kClock},
     {".union", 3, 3, 3, 3, "aslc_rt_ia_union", kJoined},
+    // The intention waits (an outcome, runtime/src/clock.c): a number of
+    // milliseconds; an event or a formula is not compiled yet.
+    {".wait", 1, 3, 1, 1, "aslc_rt_ia_wait", {}, false, -1, -1, -1, false, true},
 };
 
 }  // namespace

@@ -131,6 +131,9 @@ struct CompiledAction {
   // the enumeration (runtime/src/library.c). Contexts, conditions and rule
   // bodies retry it; a plan body takes the first solution, as Jason does.
   bool enumerates = false;
+  // It may suspend the intention: the runtime function takes the intention
+  // instead of the trail and returns an outcome (rt.h, aslc_outcome).
+  bool suspends = false;
 
   // Its number in compiledActions(): the id a rule body's goal names
   // (runtime/src/rt.h, aslc_agent_action).

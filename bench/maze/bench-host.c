@@ -18,6 +18,9 @@ void aslc_hook_fault(const char *agent, aslc_fault fault) {
   exit(3);
 }
 void aslc_hook_dropped(const char *agent, const char *goal) { (void)agent, (void)goal; }
+uint64_t aslc_hook_clock(void) { return 0; }
+void aslc_hook_sleep(uint64_t wake) { (void)wake; }
+uint32_t aslc_hook_random_seed(void) { return 1; }
 
 static double now(void) {
   struct timespec t;

@@ -101,6 +101,7 @@ static void repost(const aslc_program *p, const aslc_cell *args, uint32_t cells,
 
 static void release(const aslc_program *p, aslc_intention *i) {
   i->depth = 0;
+  i->waiting = 0;
   p->state->intentions_live--;
 }
 
@@ -163,6 +164,46 @@ static void continue_with(const aslc_program *p, uint32_t index) {
     return;
   }
   enqueue(p, index);
+}
+
+/* ------------------------------------------------------------- .wait */
+
+static uint64_t wake_time(const aslc_program *p, uint32_t index) {
+  return (uint64_t)p->wake_times[2 * index + 1] << 32 | p->wake_times[2 * index];
+}
+
+uint32_t aslc_rt_wait_until(const aslc_program *p, uint32_t intention, uint64_t wake) {
+  p->wake_times[2 * intention] = (uint32_t)wake;
+  p->wake_times[2 * intention + 1] = (uint32_t)(wake >> 32);
+  intention_at(p, intention)->waiting = 1;
+  return ASLC_SUSPEND;
+}
+
+/* Waits that have ended put their intentions back, at the start of a cycle
+ * as in Jason (the timer's runAtBeginOfNextCycle); a finished plan is
+ * popped then, as after any formula. */
+static void wake_up(const aslc_program *p) {
+  uint64_t now = aslc_hook_clock();
+  for (uint32_t k = 0; k < p->intention_capacity; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_INTENTIONS);
+    aslc_intention *i = intention_at(p, k);
+    if (!i->waiting || wake_time(p, k) > now) continue;
+    i->waiting = 0;
+    continue_with(p, k);
+  }
+}
+
+/* With no event and no intention to run, every intention waits: the
+ * program learns when the first wait ends. */
+static void sleep_if_waiting(const aslc_program *p) {
+  aslc_state *s = p->state;
+  if (s->status != ASLC_RUNNING || s->event_count > 0 || s->run_count > 0 || s->intentions_live == 0) return;
+  uint64_t earliest = UINT64_MAX;
+  for (uint32_t k = 0; k < p->intention_capacity; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_INTENTIONS);
+    if (intention_at(p, k)->waiting && wake_time(p, k) < earliest) earliest = wake_time(p, k);
+  }
+  aslc_hook_sleep(earliest);
 }
 
 /* A formula failed: the nearest goal with a -!g plan handles it on top of
@@ -411,7 +452,11 @@ static aslc_status status_of(const aslc_program *p) {
 void aslc_rt_init(const aslc_program *p) {
   aslc_state *s = p->state;
   __builtin_memset(s, 0, sizeof *s);
-  for (uint32_t k = 0; k < p->intention_capacity; ++k) intention_at(p, k)->depth = 0;
+  for (uint32_t k = 0; k < p->intention_capacity; ++k) {
+    intention_at(p, k)->depth = 0;
+    intention_at(p, k)->waiting = 0;
+  }
+  if (p->flags & ASLC_PROGRAM_RANDOM) aslc_rt_seed(p, aslc_hook_random_seed());
   for (uint32_t k = 0; k < p->predicate_count; ++k) {
     if (p->predicates[k].store) p->predicates[k].store[0] = 0;
   }
@@ -431,6 +476,7 @@ aslc_status aslc_rt_step(const aslc_program *p) {
   if (stopped(p)) return (aslc_status)s->status;
   s->stats.reasoning_cycles++;
   aslc_hook_phase(ASLC_PHASE_BELIEF_UPDATE);
+  if (p->wake_times) wake_up(p);
   aslc_agent_perceive(p);
   aslc_hook_phase(ASLC_PHASE_NONE);
   observe(p);
@@ -448,6 +494,7 @@ aslc_status aslc_rt_step(const aslc_program *p) {
     aslc_hook_phase(ASLC_PHASE_NONE);
     observe(p);
   }
+  if (p->wake_times) sleep_if_waiting(p);
   return status_of(p);
 }
 

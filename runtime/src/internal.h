@@ -74,6 +74,15 @@ int aslc_rt_compare(const aslc_program *p, const aslc_cell *a, const aslc_cell *
 /* Beliefs [from, to) of `predicate` are its group `group` (rt.h, aslc_rule). */
 void aslc_rt_belief_group(const aslc_program *p, uint32_t predicate, uint32_t group, uint32_t *from, uint32_t *to);
 
+/* The functions of time and chance (clock.c), which math.c's
+ * aslc_rt_function dispatches to as well. */
+uint32_t aslc_rt_fn_random(const aslc_program *p, const aslc_cell *args, const aslc_cell *list, const aslc_cell *vars,
+                           aslc_cell *out);
+uint32_t aslc_rt_fn_random_scaled(const aslc_program *p, const aslc_cell *args, const aslc_cell *list,
+                                  const aslc_cell *vars, aslc_cell *out);
+uint32_t aslc_rt_fn_time(const aslc_program *p, const aslc_cell *args, const aslc_cell *list, const aslc_cell *vars,
+                         aslc_cell *out);
+
 /* Adds the initial beliefs and posts their events (beliefs.c). */
 void aslc_rt_add_initial_beliefs(const aslc_program *p);
 

@@ -679,6 +679,9 @@ uint32_t aslc_rt_function(const aslc_program *p, uint32_t id, const aslc_cell *a
     case ASLC_FN_MEDIAN: return aslc_rt_fn_median(p, args, list, vars, out);
     case ASLC_FN_STD_DEV: return aslc_rt_fn_std_dev(p, args, list, vars, out);
     case ASLC_FN_LENGTH: return aslc_rt_fn_length(p, args, list, vars, out);
+    case ASLC_FN_RANDOM: return aslc_rt_fn_random(p, args, list, vars, out);
+    case ASLC_FN_RANDOM_SCALED: return aslc_rt_fn_random_scaled(p, args, list, vars, out);
+    case ASLC_FN_TIME: return aslc_rt_fn_time(p, args, list, vars, out);
     default: return unsupported(p);
   }
 }

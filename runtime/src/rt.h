@@ -48,7 +48,7 @@ enum aslc_function {
   ASLC_FN_ABS, ASLC_FN_MAX, ASLC_FN_MIN, ASLC_FN_MAX_LIST, ASLC_FN_MIN_LIST, ASLC_FN_ROUND, ASLC_FN_FLOOR,
   ASLC_FN_CEIL, ASLC_FN_SQRT, ASLC_FN_LOG, ASLC_FN_SIN, ASLC_FN_COS, ASLC_FN_TAN, ASLC_FN_ASIN, ASLC_FN_ACOS,
   ASLC_FN_ATAN, ASLC_FN_E, ASLC_FN_PI, ASLC_FN_SUM, ASLC_FN_AVERAGE, ASLC_FN_MEAN, ASLC_FN_MEDIAN, ASLC_FN_STD_DEV,
-  ASLC_FN_LENGTH
+  ASLC_FN_LENGTH, ASLC_FN_RANDOM, ASLC_FN_RANDOM_SCALED, ASLC_FN_TIME
 };
 
 enum aslc_op {
@@ -89,8 +89,8 @@ typedef struct aslc_frame {
 } aslc_frame;
 
 typedef struct aslc_intention {
-  uint16_t depth; /* 0: a free slot */
-  uint16_t pad;
+  uint16_t depth;   /* 0: a free slot */
+  uint16_t waiting; /* 1: suspended by .wait until its wake time (aslc_program's wake_times) */
   /* `stack_capacity` frames of `frame_stride` bytes follow */
 } aslc_intention;
 
@@ -112,7 +112,7 @@ typedef struct aslc_state {
   uint16_t beliefs_held;
   uint16_t atomic; /* 1 + the intention whose stack holds an atomic plan; 0: none */
   aslc_stats stats;
-  uint32_t reserved;
+  uint32_t random; /* the random generator's state (clock.c), never 0 once seeded */
 } aslc_state;
 
 /* ------------------------------------------------------------- the program */
@@ -269,12 +269,17 @@ struct aslc_program {
   /* Facts about the whole program (ASLC_PROGRAM_*): the code a program
    * cannot reach folds away, and the latency bound leaves it out. */
   uint32_t flags;
+  /* A program that calls .wait: per intention slot, the clock's time
+   * (aslc_hook_clock) its wait ends at, two 32-bit words, low first; else
+   * null, and no code reads the clock for waits. */
+  uint32_t *wake_times;
 };
 
 enum aslc_program_flags {
   ASLC_PROGRAM_EMPTY_PLANS = 1u << 0, /* some plan has no formula */
   ASLC_PROGRAM_FUNCTIONS = 1u << 1,   /* some pattern calls a function (aslc_agent_function) */
-  ASLC_PROGRAM_ATOMIC = 1u << 2       /* some plan is atomic (ASLC_PLAN_ATOMIC) */
+  ASLC_PROGRAM_ATOMIC = 1u << 2,      /* some plan is atomic (ASLC_PLAN_ATOMIC) */
+  ASLC_PROGRAM_RANDOM = 1u << 3       /* it draws random numbers: its generator is seeded at init */
 };
 
 /* Java's Math.pow for 32-bit values, computed in doubles and rounded once
@@ -296,6 +301,15 @@ void aslc_rt_init(const aslc_program *p);
 aslc_status aslc_rt_step(const aslc_program *p);
 void aslc_rt_stats(const aslc_program *p, aslc_stats *out);
 void aslc_rt_fault(const aslc_program *p, aslc_fault fault);
+
+/* The intention waits, out of the run queue, until the clock reaches
+ * `wake`; the cycle that starts after that wakes it (cycle.c). Returns
+ * ASLC_SUSPEND. */
+uint32_t aslc_rt_wait_until(const aslc_program *p, uint32_t intention, uint64_t wake);
+/* Time and chance (clock.c). Seeds the generator: the same seed, the same numbers. */
+void aslc_rt_seed(const aslc_program *p, uint32_t seed);
+/* .wait(ms): an aslc_outcome (the intention is generated code's). */
+uint32_t aslc_rt_ia_wait(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars, uint32_t intention);
 
 /* What generated code calls. Flags and results are uint32_t, never bool,
  * so that IR-level calls need no extension attributes. */

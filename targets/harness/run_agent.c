@@ -58,6 +58,21 @@ void aslc_hook_dropped(const char *agent, const char *goal) {
   err("'\n");
 }
 
+/* Simulated time, so that a run is the same on every target: the clock
+ * starts at 0 (1970-01-01 00:00 UTC), a reasoning cycle takes
+ * CYCLE_MICROSECONDS, and a sleep (every intention waits in .wait) jumps to
+ * the wake-up. Random numbers start from a fixed seed. */
+#define CYCLE_MICROSECONDS 100u
+static uint64_t simulated_clock;
+
+uint64_t aslc_hook_clock(void) { return simulated_clock; }
+
+void aslc_hook_sleep(uint64_t wake) {
+  if (wake != UINT64_MAX && wake > simulated_clock) simulated_clock = wake;
+}
+
+uint32_t aslc_hook_random_seed(void) { return 1; }
+
 static void member(const char *name, uint32_t value, int last) {
   stat("\"");
   stat(name);
@@ -86,6 +101,7 @@ int main(void) {
   bool complete = false;
   while (status == ASLC_RUNNING && cycles < (uint32_t)ASLC_MAX_CYCLES && !complete) {
     status = AGENT_STEP();
+    simulated_clock += CYCLE_MICROSECONDS;
     ++cycles;
     complete = environment_complete();
   }

@@ -97,6 +97,34 @@ void aslc_hook_dropped(const char *agent, const char *goal) {
   (void)goal;
 }
 
+/* The clock: the timer's 64 bits of microseconds since start-up. The
+ * board has no calendar, so its epoch is start-up (.date reads
+ * 1970-01-01 then). The high word is read around the low one until it
+ * holds still. */
+uint64_t aslc_hook_clock(void) {
+  uint32_t high, low;
+  do {
+    high = RP_REG(TIMER_TIMERAWH);
+    low = RP_REG(TIMER_TIMERAWL);
+  } while (high != RP_REG(TIMER_TIMERAWH));
+  return (uint64_t)high << 32 | low;
+}
+
+/* Every intention waits: the core sleeps until the first wait ends, or
+ * for the idle poll's time, after which a percept may have changed. */
+void aslc_hook_sleep(uint64_t wake) {
+  uint64_t now = aslc_hook_clock();
+  if (wake <= now) return;
+  rp2040_sleep_us(wake - now < IDLE_POLL_US ? (uint32_t)(wake - now) : IDLE_POLL_US);
+}
+
+/* 32 bits of the ring oscillator's jitter, and the time the agent starts. */
+uint32_t aslc_hook_random_seed(void) {
+  uint32_t seed = 0;
+  for (int bit = 0; bit < 32; ++bit) seed = seed << 1 | (RP_REG(ROSC_RANDOMBIT) & 1u);
+  return seed ^ rp2040_time_us();
+}
+
 /* Waits in a fault: asleep where the timer's interrupt can wake the core,
  * polling the timer inside an exception handler (a HardFault), whose
  * priority keeps every interrupt out. */

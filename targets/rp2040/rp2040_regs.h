@@ -61,9 +61,13 @@ enum {
 #define WATCHDOG_TICK 0x4005802cu
 #define WATCHDOG_TICK_ENABLE (1u << 9)
 
+/* 2.17.8 Ring oscillator: a random bit, for seeds. */
+#define ROSC_RANDOMBIT 0x4006001cu
+
 /* 4.6.5 Timer (1 MHz once the tick runs). */
 #define TIMER_ALARM0 0x40054010u
 #define TIMER_ARMED 0x40054020u
+#define TIMER_TIMERAWH 0x40054024u /* the high word, not latched: read it around the low one */
 #define TIMER_TIMERAWL 0x40054028u
 #define TIMER_INTR 0x40054034u
 #define TIMER_INTE 0x40054038u

@@ -21,6 +21,10 @@ void aslc_hook_phase(aslc_phase phase) {
 }
 void aslc_hook_fault(const char *agent, aslc_fault fault) { printf("fault: %s %u\n", agent, (unsigned)fault); }
 void aslc_hook_dropped(const char *agent, const char *goal) { printf("dropped: %s %s\n", agent, goal); }
+/* Neither agent waits or draws random numbers. */
+uint64_t aslc_hook_clock(void) { return 0; }
+void aslc_hook_sleep(uint64_t wake) { (void)wake; }
+uint32_t aslc_hook_random_seed(void) { return 1; }
 
 static const char *status_name(aslc_status status) {
   switch (status) {

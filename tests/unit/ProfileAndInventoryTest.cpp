@@ -48,7 +48,7 @@ TEST(ProfileCheck, SupportedList) {
                                                  ".log", ".min", ".my_name", ".nth", ".number", ".reverse", ".sort", ".string", ".structure",
                                              ".range", ".sublist", ".prefix", ".suffix", ".difference",
                                              ".intersection", ".union", ".my_name", ".findall", ".setof", ".count",
-                                             ".abolish"}));
+                                             ".abolish", ".date", ".random", ".set_random_seed", ".time", ".wait"}));
 }
 
 // A plain agent with beliefs, rules, goals and control flow passes.
@@ -66,7 +66,7 @@ TEST(ProfileCheck, AcceptsPlainAgent) {
 
 // Known Jason internal actions are "not supported", with the reason.
 TEST(ProfileCheck, RejectsKnownInternalActions) {
-  auto p = check("+!a <- .send(bob, tell, hi).\n+!b <- .add_plan({+!x <- y}).\n+!c <- .wait(100).\n");
+  auto p = check("+!a <- .send(bob, tell, hi).\n+!b <- .add_plan({+!x <- y}).\n+!c <- .shuffle([1], L).\n");
   ASSERT_EQ(p->consumer.size(), 3u) << test::dump(p->consumer);
   for (const Diagnostic& d : p->consumer.diagnostics) EXPECT_EQ(d.id, DiagId::UnsupportedInternalAction);
   EXPECT_EQ(p->consumer[0].message,
@@ -77,7 +77,7 @@ TEST(ProfileCheck, RejectsKnownInternalActions) {
             "internal action '.add_plan' is not supported by the embedded profile: "
             "the plan library is fixed at compile time so that its bounds can be proven");
   EXPECT_EQ(p->consumer[2].message,
-            "internal action '.wait' is not supported by the embedded profile: not implemented yet");
+            "internal action '.shuffle' is not supported by the embedded profile: not implemented yet");
 }
 
 // Unknown internal actions are errors, with a suggestion when one is close.
@@ -208,9 +208,21 @@ TEST(ProfileCheck, UnknownDirective) {
   EXPECT_EQ(p->consumer[1].message, "unknown directive 'frobnicate'");
 }
 
+// .wait is compiled for a time (a number, a variable, an expression); for
+// an event or a formula it is an error at its argument.
+TEST(ProfileCheck, WaitsForATimeOnly) {
+  auto p = check("+!g <- .wait(100); .wait(T); .wait(T * 2 + 1); .wait(done).\n");
+  ASSERT_EQ(p->consumer.size(), 1u) << test::dump(p->consumer);
+  EXPECT_EQ(p->consumer[0].id, DiagId::UnsupportedConstruct);
+  EXPECT_EQ(p->consumer[0].message,
+            "'.wait' for an event or a formula is not supported by the embedded profile: "
+            "not implemented yet; '.wait(ms)', a number of milliseconds, is compiled");
+  EXPECT_EQ(p->span(p->consumer[0].range), "1:54-1:58");
+}
+
 // Unsupported internal actions are found inside nested bodies and arguments.
 TEST(ProfileCheck, LooksInsideControlFlow) {
-  auto p = check("+!g <- if (a) { .wait(1) } else { while (b) { .send(x, tell, y) } }.\n");
+  auto p = check("+!g <- if (a) { .shuffle([1], L) } else { while (b) { .send(x, tell, y) } }.\n");
   EXPECT_EQ(p->consumer.ids(),
             (std::vector<DiagId>{DiagId::UnsupportedInternalAction, DiagId::UnsupportedInternalAction}))
       << test::dump(p->consumer);

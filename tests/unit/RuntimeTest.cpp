@@ -21,6 +21,7 @@
 #include <functional>
 #include <initializer_list>
 #include <ostream>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,6 +46,8 @@ struct HookLog {
   std::vector<std::pair<std::string, aslc_fault>> faults;
   std::vector<std::pair<std::string, std::string>> dropped;  // agent, goal
   std::vector<aslc_phase> phases;
+  std::uint64_t clock = 0;                // what aslc_hook_clock answers
+  std::vector<std::uint64_t> sleeps;      // aslc_hook_sleep's wake times
 };
 HookLog g_hooks;
 
@@ -73,6 +76,9 @@ void aslc_hook_write(const char* bytes, unsigned length) { g_hooks.out.append(by
 void aslc_hook_phase(aslc_phase phase) { g_hooks.phases.push_back(phase); }
 void aslc_hook_fault(const char* agent, aslc_fault fault) { g_hooks.faults.emplace_back(agent, fault); }
 void aslc_hook_dropped(const char* agent, const char* goal) { g_hooks.dropped.emplace_back(agent, goal); }
+uint64_t aslc_hook_clock(void) { return g_hooks.clock; }
+void aslc_hook_sleep(uint64_t wake) { g_hooks.sleeps.push_back(wake); }
+uint32_t aslc_hook_random_seed(void) { return 7; }
 
 int32_t aslc_agent_select(const aslc_program*, uint32_t trigger, const aslc_cell* args, aslc_frame* out) {
   g_agent.selected.push_back(trigger);
@@ -213,6 +219,7 @@ class Runtime : public ::testing::Test {
   uint32_t eventCapacity = 4, eventCells = 2;
   uint32_t intentionCapacity = 2, stackCapacity = 4, frameCells = 4;
   uint32_t solverCells = 0, solverNodes = 0, solverChoices = 0;  // the rule solver's stacks
+  bool waits = false;  // a program with .wait: its intentions' wake times are stored
 
   std::vector<aslc_trigger> triggers;
   std::vector<aslc_predicate> predicates;
@@ -345,6 +352,7 @@ class Runtime : public ::testing::Test {
     prog.solver_cells = solverCells;
     prog.solver_nodes = solverNodes;
     prog.solver_choices = solverChoices;
+    prog.wake_times = waits ? static_cast<uint32_t*>(region(8 * uint64_t{intentionCapacity}, "the wake times")) : nullptr;
     state = prog.state;
   }
 
@@ -1040,7 +1048,10 @@ TEST(RuntimeFunctions, IdsAreTheFrontendTable) {
   EXPECT_EQ(id("math.median", 1), ASLC_FN_MEDIAN);
   EXPECT_EQ(id("math.std_dev", 1), ASLC_FN_STD_DEV);
   EXPECT_EQ(id(".length", 1), ASLC_FN_LENGTH);
-  EXPECT_EQ(aslc::compiledFunctions().size(), std::size_t{ASLC_FN_LENGTH} + 1);
+  EXPECT_EQ(id("math.random", 0), ASLC_FN_RANDOM);
+  EXPECT_EQ(id("math.random", 1), ASLC_FN_RANDOM_SCALED);
+  EXPECT_EQ(id("system.time", 0), ASLC_FN_TIME);
+  EXPECT_EQ(aslc::compiledFunctions().size(), std::size_t{ASLC_FN_TIME} + 1);
 }
 
 class RuntimeFunction : public RuntimeArith {
@@ -2872,4 +2883,88 @@ TEST_F(RuntimeTables, SelectTakesTheFirstPlanWhoseTriggerUnifies) {
   // A trigger the table does not list is the generated code's.
   std::vector<uint32_t> none{0, 0};
   EXPECT_EQ(aslc_rt_select_table(&prog, table.data(), none.data(), g, five.data(), frame()), ASLC_TABLE_NOT_LISTED);
+}
+
+// ==================================================================== time and chance
+
+// .wait: the intention leaves the run queue until the clock reaches its
+// wake time; the other intention runs meanwhile, and when none can run the
+// program is told when the first wait ends.
+TEST_F(Runtime, AWaitingIntentionSleepsUntilItsWakeTime) {
+  waits = true;
+  uint16_t a = trigger(ASLC_ADD_GOAL, kA), b = trigger(ASLC_ADD_GOAL, kB);
+  Step wait = [](const aslc_program* p, uint32_t i, aslc_frame*) { return aslc_rt_wait_until(p, i, 1000); };
+  plan(a, {wait, say("a woke")});
+  plan(b, {say("b1"), say("b2")});
+  initialGoal(a);
+  initialGoal(b);
+  start();
+  EXPECT_EQ(aslc_rt_step(&prog), ASLC_RUNNING);  // a adopted, waits
+  EXPECT_EQ(intention(0)->waiting, 1u);
+  EXPECT_EQ(aslc_rt_step(&prog), ASLC_RUNNING);  // b adopted, b1
+  EXPECT_TRUE(g_hooks.sleeps.empty());
+  EXPECT_EQ(aslc_rt_step(&prog), ASLC_RUNNING);  // b2, b ends: only a is left, waiting
+  EXPECT_EQ(g_hooks.sleeps, (std::vector<std::uint64_t>{1000}));
+  g_hooks.clock = 999;
+  EXPECT_EQ(aslc_rt_step(&prog), ASLC_RUNNING);  // not yet
+  EXPECT_EQ(g_agent.trace, (std::vector<std::string>{"b1", "b2"}));
+  EXPECT_EQ(state->stats.intentions, 2u);  // the waiting one counts
+  g_hooks.clock = 1000;
+  EXPECT_EQ(aslc_rt_step(&prog), ASLC_IDLE);  // a wakes at the start of the cycle and ends
+  EXPECT_EQ(g_agent.trace, (std::vector<std::string>{"b1", "b2", "a woke"}));
+  EXPECT_EQ(intention(0)->waiting, 0u);
+  EXPECT_TRUE(faults().empty());
+}
+
+class RuntimeClock : public RuntimeArith {
+ protected:
+  // The values an action binds to variables 0.. of its `count` arguments.
+  std::vector<int32_t> bound(uint32_t (*action)(const aslc_program*, const aslc_cell*, uint32_t, aslc_cell*, aslc_trail*),
+                             uint32_t count) {
+    Cells args;
+    for (uint32_t k = 0; k < count; ++k) args.push_back(Var(k)[0]);
+    for (aslc_cell& v : vars) v = aslc_cell{};
+    EXPECT_EQ(action(&prog, args.data(), count, vars, &trail), 1u);
+    std::vector<int32_t> out;
+    for (uint32_t k = 0; k < count; ++k) out.push_back(static_cast<int32_t>(vars[k].value));
+    return out;
+  }
+};
+
+extern "C" uint32_t aslc_rt_ia_time(const aslc_program*, const aslc_cell*, uint32_t, aslc_cell*, aslc_trail*);
+extern "C" uint32_t aslc_rt_ia_date(const aslc_program*, const aslc_cell*, uint32_t, aslc_cell*, aslc_trail*);
+
+// .time and .date read the clock as UTC microseconds since 1970-01-01.
+TEST_F(RuntimeClock, TimeAndDateAreTheClocksUtcCalendar) {
+  g_hooks.clock = 1798199665123000u;  // 2026-12-25 11:54:25.123
+  EXPECT_EQ(bound(aslc_rt_ia_time, 4), (std::vector<int32_t>{11, 54, 25, 123}));
+  EXPECT_EQ(bound(aslc_rt_ia_time, 3), (std::vector<int32_t>{11, 54, 25}));
+  EXPECT_EQ(bound(aslc_rt_ia_date, 3), (std::vector<int32_t>{2026, 12, 25}));
+  g_hooks.clock = 951868799999000u;  // 2000-02-29 23:59:59.999, a leap day
+  EXPECT_EQ(bound(aslc_rt_ia_date, 3), (std::vector<int32_t>{2000, 2, 29}));
+  EXPECT_EQ(bound(aslc_rt_ia_time, 4), (std::vector<int32_t>{23, 59, 59, 999}));
+  g_hooks.clock = 0;
+  EXPECT_EQ(bound(aslc_rt_ia_date, 3), (std::vector<int32_t>{1970, 1, 1}));
+  EXPECT_EQ(evalInt(Fn(ASLC_FN_TIME)), 0);
+  g_hooks.clock = 2147483647000u;  // the last millisecond an int holds
+  EXPECT_EQ(evalInt(Fn(ASLC_FN_TIME)), 2147483647);
+}
+
+// The same seed gives the same numbers, all in [0, 1).
+TEST_F(RuntimeClock, RandomNumbersRepeatAfterTheSameSeed) {
+  std::vector<float> first, second;
+  aslc_rt_seed(&prog, 42);
+  for (int k = 0; k < 1000; ++k) first.push_back(floatOf(eval(Fn(ASLC_FN_RANDOM))));
+  aslc_rt_seed(&prog, 42);
+  for (int k = 0; k < 1000; ++k) second.push_back(floatOf(eval(Fn(ASLC_FN_RANDOM))));
+  EXPECT_EQ(first, second);
+  std::set<float> distinct(first.begin(), first.end());
+  EXPECT_GT(distinct.size(), 990u);
+  for (float x : first) {
+    EXPECT_GE(x, 0.0f);
+    EXPECT_LT(x, 1.0f);
+  }
+  float scaled = floatOf(eval(Fn(ASLC_FN_RANDOM_SCALED, {Int(10)})));
+  EXPECT_GE(scaled, 0.0f);
+  EXPECT_LT(scaled, 10.0f);
 }

@@ -81,18 +81,12 @@ TEST(StandardLibrary, StatusesAndReasons) {
                                              "math.average", "math.ceil", "math.cos", "math.e", "math.floor",
                                              "math.log", "math.max", "math.mean", "math.median", "math.min",
                                              "math.pi", "math.round", "math.sin", "math.sqrt", "math.std_dev",
-                                             "math.sum", "math.tan"}));
-  // The functions left say why.
-  for (const char* f : {"math.random", "system.time"}) {
-    const LibraryEntry* e = findFunction(f, 0);
-    ASSERT_NE(e, nullptr) << f;
-    EXPECT_EQ(e->status, LibraryStatus::NotYet) << f;
-    EXPECT_FALSE(e->why.empty()) << f;
-  }
+                                             "math.sum", "math.tan", ".date", ".random", ".set_random_seed", ".time",
+                                             ".wait", "math.random", "system.time"}));
   EXPECT_EQ(findInternalAction(".send")->status, LibraryStatus::MultiAgent);
   EXPECT_EQ(findInternalAction(".add_plan")->status, LibraryStatus::FixedPlans);
   EXPECT_EQ(findInternalAction(".list_files")->status, LibraryStatus::NoHost);
-  EXPECT_EQ(findInternalAction(".wait")->status, LibraryStatus::NotYet);
+  EXPECT_EQ(findInternalAction(".shuffle")->status, LibraryStatus::NotYet);
   EXPECT_EQ(findInternalAction(".nosuch"), nullptr);
 }
 
@@ -109,11 +103,14 @@ TEST(StandardLibrary, CompiledActionsHaveJasonsArities) {
     calls.insert(std::string(a.name));
     std::string max = a.jasonMaxArgs == kAnyArgs ? "*" : std::to_string(a.jasonMaxArgs);
     EXPECT_TRUE(arities.contains(std::string(a.name) + "\targs " + std::to_string(a.jasonMinArgs) + ".." + max)) << a.name;
-    // What aslc compiles is within what Jason accepts, and every output is an argument.
+    // What aslc compiles is within what Jason accepts, and every output is
+    // an argument of the longest form (`.random(L, X)`'s X is no argument
+    // of `.random(X)`), its list one of the shortest.
     EXPECT_GE(a.minArgs, a.jasonMinArgs) << a.name;
     EXPECT_TRUE(a.jasonMaxArgs == kAnyArgs || a.maxArgs <= a.jasonMaxArgs) << a.name;
+    std::uint8_t longest = a.maxArgs == kAnyArgs ? a.minArgs : a.maxArgs;
     for (const ActionOutput& o : a.outputs) {
-      EXPECT_LT(argumentAt(o.argument, a.minArgs), a.minArgs) << a.name;
+      EXPECT_LT(argumentAt(o.argument, longest), longest) << a.name;
       EXPECT_LT(argumentAt(o.from, a.minArgs), a.minArgs) << a.name;
     }
     EXPECT_EQ(findCompiledAction(a.name), &a);
@@ -141,7 +138,7 @@ TEST(StandardLibrary, NoStandardInternalActionIsUnknown) {
     if (action.starts_with(".drop_all_")) args = "";  // no argument
     if (action == ".abolish") args = "(x)";         // a step of its own, one argument
     if (const CompiledAction* a = findCompiledAction(action)) {
-      args = "(x";
+      args = a->suspends ? "(1" : "(x";  // .wait(ms)
       for (unsigned k = 1; k < a->minArgs; ++k) args += ", x";
       args += ")";
     }

@@ -64,6 +64,17 @@ void aslc_hook_fault(const char *agent, aslc_fault fault); /* the agent stopped 
 /* An intention was dropped: a failure no -!g plan handles (Jason warns). */
 void aslc_hook_dropped(const char *agent, const char *goal);
 
+/* Time and chance: only an agent that uses them calls these (docs/abi.md).
+ * The clock: microseconds since the program's epoch, which .time and .date
+ * read as UTC time since 1970-01-01; 64 bits, so it never wraps. */
+uint64_t aslc_hook_clock(void);
+/* Nothing can run before the clock reaches `wake` (every intention waits
+ * in .wait): the program may sleep until then, or until a percept may have
+ * changed, or return at once. UINT64_MAX: no wait ends by itself. */
+void aslc_hook_sleep(uint64_t wake);
+/* A seed for the agent's random numbers, asked for at init. */
+uint32_t aslc_hook_random_seed(void);
+
 #ifdef __cplusplus
 }
 #endif
