@@ -72,7 +72,7 @@ check_one() {
       echo "FAIL $label: writable sections ${counted:-none} sum to $sum bytes, ram_bytes is $ram"
       ok=0
     fi
-    local type bind ndx sym storage="^${prefix}_(state|events|run_queue|intentions|solver|beliefs_[0-9]+)(\\.[0-9]+)?\$" objects=0 pieces=""
+    local type bind ndx sym storage="^${prefix}_(state|events|run_queue|intentions|solver|wake_times|beliefs_[0-9]+)(\\.[0-9]+)?\$" objects=0 pieces=""
     while read -r type bind ndx sym; do
       if [[ $ndx == COM ]]; then
         echo "FAIL $label: common symbol '$sym' (storage outside the object's sections)"
