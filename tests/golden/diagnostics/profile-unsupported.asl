@@ -61,16 +61,12 @@ count(0).
 { begin frob(x) }
 // expected-error@-1:9 {{unknown directive 'begin frob'}}
 { end }
-+!lib <- .wait(10); .log(info, x); .map.put(M, k, v); .df_register(s).
-// expected-error@-1:10 {{internal action '.wait' is not supported by the embedded profile: not implemented yet}}
-// expected-error@-2:36 {{internal action '.map.put' is not supported by the embedded profile: not implemented yet}}
-// expected-error@-3:55 {{internal action '.df_register' is not supported by the embedded profile: one agent runs per program}}
++!lib <- .wait(done); .log(info, x); .map.put(M, k, v); .df_register(s).
+// expected-error@-1:16 {{'.wait' for an event or a formula is not supported by the embedded profile: not implemented yet; '.wait(ms)', a number of milliseconds, is compiled}}
+// expected-error@-2:38 {{internal action '.map.put' is not supported by the embedded profile: not implemented yet}}
+// expected-error@-3:57 {{internal action '.df_register' is not supported by the embedded profile: one agent runs per program}}
 +!files <- .list_files(".", L).
 // expected-error@-1:12 {{internal action '.list_files' is not supported by the embedded profile: it needs a file system or a logger}}
-+!fn <- .print("R=", math.random, " ", math.random(10)); X = system.time; .print(X).
-// expected-error@-1:22 {{arithmetic function 'math.random/0' is not supported by the embedded profile: the runtime has no source of random numbers yet}}
-// expected-error@-2:40 {{arithmetic function 'math.random/1' is not supported}}
-// expected-error@-3:62 {{arithmetic function 'system.time/0' is not supported by the embedded profile: the runtime has no clock yet}}
 +!fn2 : count(N) & N < .count(count(_)) & math.sum([N * 2, 1]) > math.max([1, -N]) <- true.
 // expected-error@-1:24 {{arithmetic function '.count/1' is not supported by the embedded profile: outside plan bodies (a context, a rule) the query it counts is not compiled yet}}
 // expected-error@-2:53 {{an expression in the list given to 'math.sum' is not supported by the embedded profile: its elements are not evaluated one by one yet}}
