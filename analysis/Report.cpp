@@ -134,6 +134,9 @@ void printBoundsText(const Bounds& b, const std::string& file, std::ostream& out
         std::to_string(b.solver.cells) + " cells, " + std::to_string(b.solver.nodes) + " goals, " +
             std::to_string(b.solver.choices) + " choice points" + recursion(b.ruleDepths));
   }
+  if (const StructureSize* wakes = structure("wake times")) {
+    row("wake times", "", std::to_string(wakes->bytes()), "8 bytes per intention: the agent calls .wait");
+  }
   const StructureSize* agent = structure("agent state");
   row("agent state", "", agent ? std::to_string(agent->bytes()) : "-", "");
   row("total RAM", "", std::to_string(b.ramBytes), "");
