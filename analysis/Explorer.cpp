@@ -424,7 +424,10 @@ struct Explorer::Impl {
         return;
       case StepKind::Drop:
         emit([&](State& t) {
-          if (step.drops & kDropIntentions) t.queue.clear();  // `i` itself is not in it
+          if (step.drops & kDropIntentions) {
+            t.queue.clear();  // `i` itself is not in it
+            t.waiting.clear();
+          }
           std::erase_if(t.events, [&](const Event& e) {
             bool goal = keys[e.key].type != ast::TriggerType::Belief;
             return (step.drops & kDropEvents) || (e.internal && (step.drops & kDropIntentions)) ||
