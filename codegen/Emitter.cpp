@@ -1320,7 +1320,6 @@ class Emitter {
   GlobalVariable* program_ = nullptr;
   Value* sitePtr_ = nullptr;  // in run(): the frame's site field
   std::map<Function*, Value*> bags_;  // emitCollect's bag, per function
-  GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr;
   GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr,
                  *wakeTimes_ = nullptr;
   std::vector<GlobalVariable*> beliefStores_;

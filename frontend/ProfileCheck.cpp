@@ -310,6 +310,11 @@ class Checker {
                       "contexts are evaluated while a plan is chosen and must not act");
           return;
         }
+        if (const CompiledAction* a = findCompiledAction(l.functor); a && a->suspends && place == Place::Context) {
+          unsupported(l.range, "internal action '" + l.functor + "' in a context or rule",
+                      "it suspends an intention, which Jason does not allow there");
+          return;
+        }
         if (const CompiledAction* a = findCompiledAction(l.functor); a && a->query >= 0 && place == Place::Context) {
           unsupported(l.range, "internal action '" + l.functor + "' in a context or rule",
                       "the query it searches is compiled in plan bodies; in contexts and rules it is " + std::string(kNotYet));
