@@ -131,9 +131,15 @@ class PlanChecker {
         notes.push_back({other->trigger.range, "a plan for '" + keyOf(other->trigger)->signature.str() + "' is here"});
       }
     }
-    std::vector<std::string_view> names(goalNames_.begin(), goalNames_.end());
-    pending_.report(DiagId::NoRelevantPlan, goal->range, {text(*goal), didYouMean(signature.name, names)}).notes =
-        std::move(notes);
+    // A suggestion compares the name with every handled goal's: the first
+    // kSuggested unhandled goals get one, so that a program with thousands
+    // of them (each only a warning) is still checked in linear time.
+    std::string suggestion;
+    if (unhandled_++ < kSuggested) {
+      if (goalNameList_.empty()) goalNameList_.assign(goalNames_.begin(), goalNames_.end());
+      suggestion = didYouMean(signature.name, goalNameList_);
+    }
+    pending_.report(DiagId::NoRelevantPlan, goal->range, {text(*goal), suggestion}).notes = std::move(notes);
   }
 
   // The first plan for a goal of the same name and the nearest other arity.
@@ -270,6 +276,9 @@ class PlanChecker {
   std::set<Signature> testsAsked_;
   std::set<Signature> beliefsRemoved_;
   std::set<std::string> goalNames_;        // goals some `+!g` plan handles
+  std::vector<std::string_view> goalNameList_;  // the same, for didYouMean (built when first needed)
+  static constexpr std::size_t kSuggested = 64;
+  std::size_t unhandled_ = 0;              // no-relevant-plan warnings so far
   std::vector<std::string_view> perceptNames_;
   DiagnosticBuffer pending_{diags_};  // source order, although lists are checked one after the other
 };

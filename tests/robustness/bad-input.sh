@@ -594,9 +594,10 @@ case $case_name in
     ;;
 
   many-unhandled-goals)
-    # 16,000 plans, each posting a goal that no plan handles: the error
-    # limit stops at 20, and the "did you mean" search must not compare
-    # every goal with every plan.
+    # 16,000 plans, each posting a goal that no plan handles: 16,000
+    # warnings (Jason runs such a program), and the "did you mean" search
+    # must not compare every goal with every plan. The goals form a cycle,
+    # the one error.
     awk 'BEGIN {
       print "!g0."
       for (i = 0; i < 16000; i++) printf "+!g%d <- !h%d; !g%d.\n", i, i, (i + 1) % 16000
@@ -604,8 +605,9 @@ case $case_name in
     json goals.asl
     expect_exit 1
     expect_code no-relevant-plan
-    expect_code too-many-errors
-    expect_count 20 '"severity":"error"'
+    expect_count 16000 '"code":"no-relevant-plan"'
+    expect_count 1 '"severity":"error"'
+    expect_code unbounded-stack
     ;;
 
   many-unknown-beliefs)
