@@ -5,7 +5,8 @@
 # conformance.host.NAME and conformance.rp2040.NAME (the rp2040 runs need
 # node); and once more as a large agent, whose steps code generation keeps
 # in tables: conformance.host-tables.NAME and conformance.rp2040-tables.NAME
-# (a sanitized build runs the host variant only, below).
+# (but for the standard library's cases, below; a sanitized build runs the
+# host variant only).
 # Features code generation does not compile yet (each is a clear error from
 # `aslc compile`, never a silent change): their cases are skipped, not
 # dropped, and run again as soon as the tag leaves this list (none today).
@@ -30,10 +31,18 @@ if(NOT ASLC_SANITIZE)
   list(APPEND conformance_variants rp2040 host-tables rp2040-tables)
 endif()
 
+# The table variants skip the standard library's cases (100 to 389): their
+# actions are compiled as code in either layout, which the plain variants
+# run; the tables' steps and plan selection are the core language's, whose
+# cases (below 100, and 390 on) run in all four variants.
 file(GLOB conformance_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.asl)
 foreach(case ${conformance_cases})
   get_filename_component(name ${case} NAME_WE)
-  foreach(variant ${conformance_variants})
+  set(case_variants ${conformance_variants})
+  if(name MATCHES "^(1[0-9][0-9]|2[0-9][0-9]|3[0-8][0-9])-")
+    list(FILTER case_variants EXCLUDE REGEX "tables$")
+  endif()
+  foreach(variant ${case_variants})
     string(REPLACE "-" ";" words ${variant})  # the target, then `tables` or nothing
     list(GET words 0 target)
     set(test conformance.${variant}.${name})
