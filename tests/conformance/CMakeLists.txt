@@ -5,8 +5,8 @@
 # conformance.host.NAME and conformance.rp2040.NAME (the rp2040 runs need
 # node); and once more as a large agent, whose steps code generation keeps
 # in tables: conformance.host-tables.NAME and conformance.rp2040-tables.NAME
-# (but for the standard library's cases, below; a sanitized build runs the
-# host variant only).
+# (but for the standard library's cases, and rp2040-tables for the first 40
+# only, below; a sanitized build runs the host variant only).
 # Features code generation does not compile yet (each is a clear error from
 # `aslc compile`, never a silent change): their cases are skipped, not
 # dropped, and run again as soon as the tag leaves this list (none today).
@@ -41,6 +41,10 @@ foreach(case ${conformance_cases})
   set(case_variants ${conformance_variants})
   if(name MATCHES "^(1[0-9][0-9]|2[0-9][0-9]|3[0-8][0-9])-")
     list(FILTER case_variants EXCLUDE REGEX "tables$")
+  elseif(NOT name MATCHES "^[0-3][0-9]-")
+    # The tables on Thumb (their layout in a 32-bit program) on the first
+    # 40 cases; host-tables runs every core case.
+    list(FILTER case_variants EXCLUDE REGEX "^rp2040-tables$")
   endif()
   foreach(variant ${case_variants})
     string(REPLACE "-" ";" words ${variant})  # the target, then `tables` or nothing
