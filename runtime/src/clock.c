@@ -9,24 +9,9 @@
 
 /* ------------------------------------------------------------- values */
 
-static bool numeric(const aslc_cell *c) { return c->tag == ASLC_INT || c->tag == ASLC_FLOAT; }
-
-static float float_of(const aslc_cell *c) {
-  if (c->tag == ASLC_INT) return (float)(int32_t)c->value;
-  float f;
-  __builtin_memcpy(&f, &c->value, sizeof f);
-  return f;
-}
-
-static aslc_cell float_cell(float f) {
-  aslc_cell c = {ASLC_FLOAT, 0, 1, 0};
-  __builtin_memcpy(&c.value, &f, sizeof f);
-  return c;
-}
-
 /* Java's (long) cast of a number, within 32 bits. */
 static int32_t whole_of(const aslc_cell *c) {
-  return c->tag == ASLC_INT ? (int32_t)c->value : aslc_rt_float_to_int(float_of(c));
+  return c->tag == ASLC_INT ? (int32_t)c->value : aslc_rt_float_to_int(aslc_rt_as_float(c));
 }
 
 /* The value of argument k (an unbound variable is a FREE cell); false if
@@ -46,8 +31,7 @@ static bool bind(const aslc_program *p, const aslc_cell *arg, aslc_cell value, a
 
 static bool bind_int(const aslc_program *p, const aslc_cell *args, uint32_t k, int32_t n, aslc_cell *vars,
                      aslc_trail *trail) {
-  aslc_cell c = {ASLC_INT, 0, 1, (uint32_t)n};
-  return bind(p, aslc_rt_skip(args, k), c, vars, trail);
+  return bind(p, aslc_rt_skip(args, k), aslc_rt_int_cell(n), vars, trail);
 }
 
 /* ------------------------------------------------------------- the clock */
@@ -60,7 +44,7 @@ uint32_t aslc_rt_ia_wait(const aslc_program *p, const aslc_cell *args, uint32_t 
   (void)count;
   aslc_cell ms;
   if (!value_at(p, args, 0, vars, &ms)) return p->state->status == ASLC_FAULT ? ASLC_STOP : ASLC_FAIL;
-  if (!numeric(&ms)) {
+  if (!aslc_rt_is_number(&ms)) {
     /* A variable bound to an event or a formula: waiting for one is not compiled. */
     aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED);
     return ASLC_STOP;
@@ -152,11 +136,11 @@ uint32_t aslc_rt_ia_random(const aslc_program *p, const aslc_cell *args, uint32_
   if (!value_at(p, args, 0, vars, &first)) return 0;
   if (first.tag != ASLC_CONS && first.tag != ASLC_NIL) {
     if (first.tag != ASLC_FREE) return 0;
-    if (count == 2 && (!value_at(p, args, 1, vars, &second) || !numeric(&second) || whole_of(&second) < 0)) return 0;
-    return bind(p, args, float_cell(next_unit(p)), vars, trail);
+    if (count == 2 && (!value_at(p, args, 1, vars, &second) || !aslc_rt_is_number(&second) || whole_of(&second) < 0)) return 0;
+    return bind(p, args, aslc_rt_float_cell(next_unit(p)), vars, trail);
   }
   if (!value_at(p, args, 1, vars, &second) || second.tag != ASLC_FREE) return 0;
-  if (count == 3 && (!value_at(p, args, 2, vars, &third) || !numeric(&third) || whole_of(&third) < 0)) return 0;
+  if (count == 3 && (!value_at(p, args, 2, vars, &third) || !aslc_rt_is_number(&third) || whole_of(&third) < 0)) return 0;
   aslc_cell list[ASLC_SCRATCH_CELLS];
   int32_t n = aslc_rt_build(p, args, vars, list, ASLC_SCRATCH_CELLS);
   if (n <= 0) return 0;
@@ -184,7 +168,7 @@ uint32_t aslc_rt_ia_set_random_seed(const aslc_program *p, const aslc_cell *args
                                     aslc_trail *trail) {
   (void)count, (void)trail;
   aslc_cell seed;
-  if (!value_at(p, args, 0, vars, &seed) || !numeric(&seed)) return 0;
+  if (!value_at(p, args, 0, vars, &seed) || !aslc_rt_is_number(&seed)) return 0;
   aslc_rt_seed(p, (uint32_t)whole_of(&seed));
   return 1;
 }
@@ -194,7 +178,7 @@ uint32_t aslc_rt_ia_set_random_seed(const aslc_program *p, const aslc_cell *args
 uint32_t aslc_rt_fn_random(const aslc_program *p, const aslc_cell *args, const aslc_cell *list, const aslc_cell *vars,
                            aslc_cell *out) {
   (void)args, (void)list, (void)vars;
-  *out = float_cell(next_unit(p));
+  *out = aslc_rt_float_cell(next_unit(p));
   return 1;
 }
 
@@ -202,6 +186,6 @@ uint32_t aslc_rt_fn_random_scaled(const aslc_program *p, const aslc_cell *args, 
                                   const aslc_cell *vars, aslc_cell *out) {
   (void)list, (void)vars;
   float unit = next_unit(p);
-  *out = float_cell(numeric(&args[0]) ? unit * float_of(&args[0]) : unit);
+  *out = aslc_rt_float_cell(aslc_rt_is_number(&args[0]) ? unit * aslc_rt_as_float(&args[0]) : unit);
   return 1;
 }

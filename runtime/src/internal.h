@@ -39,6 +39,27 @@ int32_t aslc_rt_float_to_int(float f);
 /* One relation or `=` (no connectives), evaluated now (terms.c). */
 bool aslc_rt_relation(const aslc_program *p, const aslc_cell *e, aslc_cell *vars, aslc_trail *trail);
 
+/* Number cells, as every part of the runtime reads and makes them. */
+static inline bool aslc_rt_is_number(const aslc_cell *c) { return c->tag == ASLC_INT || c->tag == ASLC_FLOAT; }
+
+static inline float aslc_rt_as_float(const aslc_cell *c) {
+  if (c->tag == ASLC_INT) return (float)(int32_t)c->value;
+  float f;
+  __builtin_memcpy(&f, &c->value, sizeof f);
+  return f;
+}
+
+static inline aslc_cell aslc_rt_int_cell(int32_t v) {
+  aslc_cell c = {ASLC_INT, 0, 1, (uint32_t)v};
+  return c;
+}
+
+static inline aslc_cell aslc_rt_float_cell(float f) {
+  aslc_cell c = {ASLC_FLOAT, 0, 1, 0};
+  __builtin_memcpy(&c.value, &f, sizeof f);
+  return c;
+}
+
 /* The cells after the first `count` terms from `t` (a belief's arguments:
  * its annotation list, when its predicate stores one). */
 static inline const aslc_cell *aslc_rt_skip(const aslc_cell *t, uint32_t count) {

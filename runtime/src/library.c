@@ -326,7 +326,6 @@ uint32_t aslc_rt_ia_sort(const aslc_program *p, const aslc_cell *args, uint32_t 
   return finish(p, &w) && bind(p, argument(args, 1), out, vars, trail);
 }
 
-static bool is_number(const aslc_cell *t) { return t->tag == ASLC_INT || t->tag == ASLC_FLOAT; }
 
 static int32_t as_index(const aslc_cell *t) {
   if (t->tag == ASLC_INT) return (int32_t)t->value;
@@ -347,13 +346,13 @@ uint32_t aslc_rt_ia_delete(const aslc_program *p, const aslc_cell *args, uint32_
   const aslc_cell *items[MAX_ELEMENTS];
   list_writer w = {out, 0, 0, {0}, false};
   if (!value_of(p, args, vars, first) || !value_of(p, argument(args, 1), vars, second)) return 0;
-  if (is_number(first)) {
+  if (aslc_rt_is_number(first)) {
     int32_t start = as_index(first), end = start + 1;
     const aslc_cell *list = second;
     if (count == 4) {
       /* Jason reads a non-numeric second argument as the list, and
        * unifies the third: a form whose result the analysis does not size. */
-      if (!is_number(second)) return needs_new_string(p);
+      if (!aslc_rt_is_number(second)) return needs_new_string(p);
       end = as_index(second);
       if (!value_of(p, argument(args, 2), vars, l)) return 0;
       list = l;
@@ -403,7 +402,7 @@ uint32_t aslc_rt_ia_range_next(const aslc_program *p, const aslc_cell *args, uin
   if (!value_of(p, args, vars, x)) return 0;
   for (uint32_t k = 1; k < count; ++k) {
     ASLC_LOOP_CONSTANT(3);
-    if (!value_of(p, argument(args, k), vars, bound) || !is_number(bound)) return 0;
+    if (!value_of(p, argument(args, k), vars, bound) || !aslc_rt_is_number(bound)) return 0;
     values[k - 1] = as_index(bound);
   }
   int32_t start = values[0], end = values[1], step = values[2];
@@ -413,7 +412,7 @@ uint32_t aslc_rt_ia_range_next(const aslc_program *p, const aslc_cell *args, uin
     bool more = step != 0 && in_range(v + step, end, step);
     return solution(state, more ? (uint32_t)k + 1 : 0, UINT32_MAX);
   }
-  if (!is_number(x)) return 0;
+  if (!aslc_rt_is_number(x)) return 0;
   int32_t v = as_index(x);
   return v >= start && v <= end;
 }
@@ -640,7 +639,7 @@ static bool negated_atom(const aslc_program *p, const aslc_cell *t) { return p->
   }
 
 TYPE_TEST(atom, t->tag == ASLC_ATOM && !negated_atom(p, t))
-TYPE_TEST(number, is_number(t))
+TYPE_TEST(number, aslc_rt_is_number(t))
 TYPE_TEST(string, t->tag == ASLC_STRING)
 TYPE_TEST(list, is_list(t))
 TYPE_TEST(literal, t->tag == ASLC_ATOM || t->tag == ASLC_STRUCT)

@@ -162,20 +162,6 @@ int32_t aslc_rt_float_to_int(float f) {
 
 static bool numeric(const aslc_cell *c) { return c->tag == ASLC_INT || c->tag == ASLC_FLOAT; }
 
-static float number_of(const aslc_cell *c) {
-  return c->tag == ASLC_INT ? (float)(int32_t)c->value : float_of(c->value);
-}
-
-static aslc_cell int_cell(int32_t v) {
-  aslc_cell c = {ASLC_INT, 0, 1, (uint32_t)v};
-  return c;
-}
-
-static aslc_cell float_cell(float f) {
-  aslc_cell c = {ASLC_FLOAT, 0, 1, bits_of(f)};
-  return c;
-}
-
 static uint32_t unsupported(const aslc_program *p) {
   aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED);
   return 0;
@@ -184,8 +170,8 @@ static uint32_t unsupported(const aslc_program *p) {
 /* A whole number (or NaN, an infinity, -0.0) as Jason's double of it
  * prints: an int where 32 bits hold it, else the float itself. */
 static aslc_cell whole(float x) {
-  if (x >= -2147483648.0f && x < 2147483648.0f && !(x == 0.0f && bits_of(x) >> 31)) return int_cell((int32_t)x);
-  return float_cell(x);
+  if (x >= -2147483648.0f && x < 2147483648.0f && !(x == 0.0f && bits_of(x) >> 31)) return aslc_rt_int_cell((int32_t)x);
+  return aslc_rt_float_cell(x);
 }
 
 /* floor for |x| < 2^23; larger floats are whole already. */
@@ -319,7 +305,7 @@ static uint32_t trigonometric(const aslc_program *p, uint32_t id, float x, aslc_
   float r = 0.0f, y;
   if (id <= ASLC_FN_TAN) {
     if (x != x || x == __builtin_inff() || x == -__builtin_inff()) {
-      *out = float_cell(__builtin_nanf("")); /* Java: NaN */
+      *out = aslc_rt_float_cell(__builtin_nanf("")); /* Java: NaN */
       return 1;
     }
     if (!reduce(x, &q, &r)) return unsupported(p);
@@ -336,7 +322,7 @@ static uint32_t trigonometric(const aslc_program *p, uint32_t id, float x, aslc_
       y = x >= -1.0f && x <= 1.0f ? 2.0f * atan_float(sqrt_float((1.0f - x) / (1.0f + x))) : __builtin_nanf("");
       break;
   }
-  *out = float_cell(y);
+  *out = aslc_rt_float_cell(y);
   return 1;
 }
 
@@ -380,11 +366,11 @@ static int element_number(const aslc_cell *e, aslc_cell *out) {
     return 1;
   }
   if (e->tag == ASLC_OP && e->value == ASLC_OP_NEG && e[1].tag == ASLC_INT && e[1].value != 0x80000000u) {
-    *out = int_cell(-(int32_t)e[1].value);
+    *out = aslc_rt_int_cell(-(int32_t)e[1].value);
     return 1;
   }
   if (e->tag == ASLC_OP && e->value == ASLC_OP_NEG && e[1].tag == ASLC_FLOAT) {
-    *out = float_cell(-float_of(e[1].value));
+    *out = aslc_rt_float_cell(-float_of(e[1].value));
     return 1;
   }
   return e->tag == ASLC_OP || e->tag == ASLC_FUNCTION ? -1 : 0;
@@ -393,7 +379,7 @@ static int element_number(const aslc_cell *e, aslc_cell *out) {
 /* a < b as Jason compares numbers (ints exactly). */
 static bool less(const aslc_cell *a, const aslc_cell *b) {
   if (a->tag == ASLC_INT && b->tag == ASLC_INT) return (int32_t)a->value < (int32_t)b->value;
-  return number_of(a) < number_of(b);
+  return aslc_rt_as_float(a) < aslc_rt_as_float(b);
 }
 
 /* What the list functions need of a list's numbers. */
@@ -433,13 +419,13 @@ static uint32_t fold_list(const aslc_program *p, const aslc_cell *list, const as
       f->floats = true;
       f->sum = (float)f->int_sum;
     }
-    if (f->floats) f->sum += number_of(&x);
+    if (f->floats) f->sum += aslc_rt_as_float(&x);
     else f->int_sum += (int32_t)x.value;
-    if (f->has_max ? less(&f->max, &x) : number_of(&x) > 0.0f) {
+    if (f->has_max ? less(&f->max, &x) : aslc_rt_as_float(&x) > 0.0f) {
       f->max = x;
       f->has_max = true;
     }
-    if (f->has_min ? less(&x, &f->min) : number_of(&x) < __builtin_inff()) {
+    if (f->has_min ? less(&x, &f->min) : aslc_rt_as_float(&x) < __builtin_inff()) {
       f->min = x;
       f->has_min = true;
     }
@@ -458,9 +444,9 @@ static uint32_t std_dev(const aslc_program *p, const aslc_cell *list, const aslc
   while (next_element(&at, vars, &e) == ELEMENT) {
     ASLC_LOOP_BOUND(ASLC_BOUND_TERM_CELLS);
     aslc_cell x;
-    if (element_number(e, &x) == 1) squares += (number_of(&x) - mean) * (number_of(&x) - mean);
+    if (element_number(e, &x) == 1) squares += (aslc_rt_as_float(&x) - mean) * (aslc_rt_as_float(&x) - mean);
   }
-  *out = float_cell(sqrt_float(squares / ((float)f.count - 1.0f)));
+  *out = aslc_rt_float_cell(sqrt_float(squares / ((float)f.count - 1.0f)));
   return 1;
 }
 
@@ -496,10 +482,10 @@ static __attribute__((noinline)) uint32_t median(const aslc_program *p, const as
   const aslc_cell *a = &sorted[n / 2 - 1], *b = &sorted[n / 2];
   if (a->tag == ASLC_INT && b->tag == ASLC_INT) {
     int64_t s = (int64_t)(int32_t)a->value + (int32_t)b->value;
-    *out = s % 2 == 0 ? int_cell((int32_t)(s / 2)) : float_cell((float)s * 0.5f);
+    *out = s % 2 == 0 ? aslc_rt_int_cell((int32_t)(s / 2)) : aslc_rt_float_cell((float)s * 0.5f);
   } else {
-    float s = number_of(a) + number_of(b);
-    *out = float_cell(s == __builtin_inff() || s == -__builtin_inff() ? number_of(a) * 0.5f + number_of(b) * 0.5f : s * 0.5f);
+    float s = aslc_rt_as_float(a) + aslc_rt_as_float(b);
+    *out = aslc_rt_float_cell(s == __builtin_inff() || s == -__builtin_inff() ? aslc_rt_as_float(a) * 0.5f + aslc_rt_as_float(b) * 0.5f : s * 0.5f);
   }
   return 1;
 }
@@ -534,21 +520,21 @@ static uint32_t list_function(const aslc_program *p, uint32_t id, const aslc_cel
       *out = f.min;
       return 1;
     case ASLC_FN_SUM:
-      if (f.floats) *out = float_cell(f.sum);
-      else if (f.int_sum >= INT32_MIN && f.int_sum <= INT32_MAX) *out = int_cell((int32_t)f.int_sum);
+      if (f.floats) *out = aslc_rt_float_cell(f.sum);
+      else if (f.int_sum >= INT32_MIN && f.int_sum <= INT32_MAX) *out = aslc_rt_int_cell((int32_t)f.int_sum);
       else return unsupported(p); /* exact in Jason's doubles, beyond 32 bits here */
       return 1;
     case ASLC_FN_MEAN:
       if (f.count == 0) return unsupported(p); /* Jason reports the empty list */
       /* fall through */
-    case ASLC_FN_AVERAGE: *out = float_cell(sum_of(&f) / (float)f.count); return 1; /* none: 0 / 0, NaN */
-    default: /* ASLC_FN_LENGTH */ *out = int_cell((int32_t)f.elements); return 1;
+    case ASLC_FN_AVERAGE: *out = aslc_rt_float_cell(sum_of(&f) / (float)f.count); return 1; /* none: 0 / 0, NaN */
+    default: /* ASLC_FN_LENGTH */ *out = aslc_rt_int_cell((int32_t)f.elements); return 1;
   }
 }
 
 /* Math.max and Math.min: NaN if either is, -0.0 below 0.0. */
 static aslc_cell larger(const aslc_cell *a, const aslc_cell *b, bool max) {
-  float x = number_of(a), y = number_of(b);
+  float x = aslc_rt_as_float(a), y = aslc_rt_as_float(b);
   if (x != x) return *a;
   if (y != y) return *b;
   if (x == y && x == 0.0f) return ((bits_of(x) >> 31) != 0) == max ? *b : *a; /* prefer the zero of the right sign */
@@ -563,8 +549,8 @@ static inline __attribute__((always_inline)) uint32_t evaluate(const aslc_progra
                                                               const aslc_cell *list, const aslc_cell *vars,
                                                               aslc_cell *out) {
   switch (id) {
-    case ASLC_FN_E: *out = float_cell(2.7182817459106445f); return 1;
-    case ASLC_FN_PI: *out = float_cell(kPi); return 1;
+    case ASLC_FN_E: *out = aslc_rt_float_cell(2.7182817459106445f); return 1;
+    case ASLC_FN_PI: *out = aslc_rt_float_cell(kPi); return 1;
     case ASLC_FN_MAX:
     case ASLC_FN_MIN:
       /* Jason: two numbers, else the list of the first argument. */
@@ -578,7 +564,7 @@ static inline __attribute__((always_inline)) uint32_t evaluate(const aslc_progra
       return unsupported(p);
     case ASLC_FN_LENGTH:
       if (args[0].tag == ASLC_STRING) {
-        *out = int_cell(utf16_length(p->strings[args[0].value]));
+        *out = aslc_rt_int_cell(utf16_length(p->strings[args[0].value]));
         return 1;
       }
       /* fall through */
@@ -597,12 +583,12 @@ static inline __attribute__((always_inline)) uint32_t evaluate(const aslc_progra
   if (!numeric(&args[0])) return unsupported(p);
   bool is_int = args[0].tag == ASLC_INT;
   int32_t i = (int32_t)args[0].value;
-  float x = number_of(&args[0]);
+  float x = aslc_rt_as_float(&args[0]);
   switch (id) {
     case ASLC_FN_ABS:
-      if (!is_int) *out = float_cell(float_of(args[0].value & 0x7FFFFFFFu));
+      if (!is_int) *out = aslc_rt_float_cell(float_of(args[0].value & 0x7FFFFFFFu));
       else if (i == INT32_MIN) return unsupported(p); /* 2^31: exact in Jason, beyond 32 bits here */
-      else *out = int_cell(i < 0 ? -i : i);
+      else *out = aslc_rt_int_cell(i < 0 ? -i : i);
       return 1;
     case ASLC_FN_ROUND:
       if (is_int) *out = args[0];
@@ -614,8 +600,8 @@ static inline __attribute__((always_inline)) uint32_t evaluate(const aslc_progra
       else if (!small(x) || x != x || x == 0.0f) *out = whole(x); /* whole already (-0.0 too), or NaN */
       else *out = whole(id == ASLC_FN_FLOOR ? floor_small(x) : -floor_small(-x)); /* ceil(-0.5) is -0.0 */
       return 1;
-    case ASLC_FN_SQRT: *out = float_cell(sqrt_float(x)); return 1;
-    case ASLC_FN_LOG: *out = float_cell(log_float(x)); return 1;
+    case ASLC_FN_SQRT: *out = aslc_rt_float_cell(sqrt_float(x)); return 1;
+    case ASLC_FN_LOG: *out = aslc_rt_float_cell(log_float(x)); return 1;
     default: return trigonometric(p, id, x, out);
   }
 }

@@ -8,25 +8,6 @@
 
 /* ------------------------------------------------------------- numbers */
 
-static bool is_number(const aslc_cell *c) { return c->tag == ASLC_INT || c->tag == ASLC_FLOAT; }
-
-static float as_float(const aslc_cell *c) {
-  if (c->tag == ASLC_INT) return (float)(int32_t)c->value;
-  float f;
-  __builtin_memcpy(&f, &c->value, sizeof f);
-  return f;
-}
-
-static aslc_cell make_int(int32_t v) {
-  aslc_cell c = {ASLC_INT, 0, 1, (uint32_t)v};
-  return c;
-}
-
-static aslc_cell make_float(float f) {
-  aslc_cell c = {ASLC_FLOAT, 0, 1, 0};
-  __builtin_memcpy(&c.value, &f, sizeof f);
-  return c;
-}
 
 /* An integer result beyond 32 bits: Jason computes it exactly (in
  * doubles), so it is no value this profile can hold; the agent stops. */
@@ -37,48 +18,48 @@ static bool overflow(const aslc_program *p) {
 
 static bool int_result(const aslc_program *p, bool overflowed, const int32_t *r, aslc_cell *out) {
   if (overflowed) return overflow(p);
-  *out = make_int(*r);
+  *out = aslc_rt_int_cell(*r);
   return true;
 }
 
 static bool arithmetic(const aslc_program *p, uint32_t op, const aslc_cell *a, const aslc_cell *b, aslc_cell *out) {
-  if (!is_number(a) || (b && !is_number(b))) return false;
+  if (!aslc_rt_is_number(a) || (b && !aslc_rt_is_number(b))) return false;
   bool ints = a->tag == ASLC_INT && (!b || b->tag == ASLC_INT);
   int32_t x = (int32_t)a->value, y = b ? (int32_t)b->value : 0, r = 0;
   if (op == ASLC_OP_NEG) {
     if (ints) return int_result(p, __builtin_sub_overflow(0, x, &r), &r, out);
-    *out = make_float(-as_float(a));
+    *out = aslc_rt_float_cell(-aslc_rt_as_float(a));
     return true;
   }
   switch (op) {
     case ASLC_OP_ADD:
       if (ints) return int_result(p, __builtin_add_overflow(x, y, &r), &r, out);
-      *out = make_float(as_float(a) + as_float(b));
+      *out = aslc_rt_float_cell(aslc_rt_as_float(a) + aslc_rt_as_float(b));
       return true;
     case ASLC_OP_SUB:
       if (ints) return int_result(p, __builtin_sub_overflow(x, y, &r), &r, out);
-      *out = make_float(as_float(a) - as_float(b));
+      *out = aslc_rt_float_cell(aslc_rt_as_float(a) - aslc_rt_as_float(b));
       return true;
     case ASLC_OP_MUL:
       if (ints) return int_result(p, __builtin_mul_overflow(x, y, &r), &r, out);
-      *out = make_float(as_float(a) * as_float(b));
+      *out = aslc_rt_float_cell(aslc_rt_as_float(a) * aslc_rt_as_float(b));
       return true;
-    case ASLC_OP_DIV: *out = make_float(as_float(a) / as_float(b)); return true;
+    case ASLC_OP_DIV: *out = aslc_rt_float_cell(aslc_rt_as_float(a) / aslc_rt_as_float(b)); return true;
     case ASLC_OP_IDIV: {
       /* Jason: (int) x / (int) y; dividing by zero is an arithmetic error,
        * which fails the formula. */
-      int32_t n = ints ? x : aslc_rt_float_to_int(as_float(a)), d = ints ? y : aslc_rt_float_to_int(as_float(b));
+      int32_t n = ints ? x : aslc_rt_float_to_int(aslc_rt_as_float(a)), d = ints ? y : aslc_rt_float_to_int(aslc_rt_as_float(b));
       if (d == 0) return false;
-      *out = make_int(n == INT32_MIN && d == -1 ? INT32_MIN : n / d); /* C truncates toward zero, as Java */
+      *out = aslc_rt_int_cell(n == INT32_MIN && d == -1 ? INT32_MIN : n / d); /* C truncates toward zero, as Java */
       return true;
     }
     case ASLC_OP_MOD:
       /* Java's % on doubles: the sign of x, NaN for a zero divisor. */
-      if (!ints || y == 0) *out = make_float(aslc_rt_float_mod(as_float(a), as_float(b)));
-      else *out = make_int(y == -1 ? 0 : x % y);
+      if (!ints || y == 0) *out = aslc_rt_float_cell(aslc_rt_float_mod(aslc_rt_as_float(a), aslc_rt_as_float(b)));
+      else *out = aslc_rt_int_cell(y == -1 ? 0 : x % y);
       return true;
     case ASLC_OP_POW:
-      *out = make_float(aslc_agent_power(as_float(a), as_float(b)));
+      *out = aslc_rt_float_cell(aslc_agent_power(aslc_rt_as_float(a), aslc_rt_as_float(b)));
       return true;
     default: return false;
   }
@@ -194,9 +175,9 @@ int32_t aslc_rt_build_args(const aslc_program *p, const aslc_cell *args, uint32_
 
 /* Jason numbers compare by value: 1 = 1.0. */
 static bool same_atomic(const aslc_cell *a, const aslc_cell *b) {
-  if (is_number(a) && is_number(b)) {
+  if (aslc_rt_is_number(a) && aslc_rt_is_number(b)) {
     if (a->tag == ASLC_INT && b->tag == ASLC_INT) return a->value == b->value;
-    return as_float(a) == as_float(b);
+    return aslc_rt_as_float(a) == aslc_rt_as_float(b);
   }
   return a->tag == b->tag && a->value == b->value;
 }
@@ -313,8 +294,8 @@ uint32_t aslc_rt_arg_int(const aslc_program *p, const aslc_cell *pattern, const 
 
 uint32_t aslc_rt_arg_float(const aslc_program *p, const aslc_cell *pattern, const aslc_cell *vars, float *out) {
   aslc_cell v;
-  if (!aslc_rt_value(p, pattern, vars, &v) || !is_number(&v)) return 0;
-  *out = as_float(&v);
+  if (!aslc_rt_value(p, pattern, vars, &v) || !aslc_rt_is_number(&v)) return 0;
+  *out = aslc_rt_as_float(&v);
   return 1;
 }
 
@@ -339,12 +320,12 @@ static int compare_text(const char *a, const char *b) {
 
 static bool order(const aslc_program *p, uint32_t op, const aslc_cell *a, const aslc_cell *b) {
   int c;
-  if (is_number(a) && is_number(b)) {
+  if (aslc_rt_is_number(a) && aslc_rt_is_number(b)) {
     if (a->tag == ASLC_INT && b->tag == ASLC_INT) {
       int32_t x = (int32_t)a->value, y = (int32_t)b->value;
       c = x < y ? -1 : x > y;
     } else {
-      float x = as_float(a), y = as_float(b);
+      float x = aslc_rt_as_float(a), y = aslc_rt_as_float(b);
       c = x < y ? -1 : x > y;
     }
   } else if (a->tag == b->tag && a->tag == ASLC_ATOM) {
@@ -516,7 +497,7 @@ static const aslc_cell *print_term(const aslc_program *p, printer *out, const as
   char number[32];
   switch (t->tag) {
     case ASLC_INT: put(out, number, aslc_format_int((int32_t)t->value, number)); return t + 1;
-    case ASLC_FLOAT: put(out, number, aslc_format_float(as_float(t), number)); return t + 1;
+    case ASLC_FLOAT: put(out, number, aslc_format_float(aslc_rt_as_float(t), number)); return t + 1;
     case ASLC_ATOM: put_text(out, p->atoms[t->value]); return t + 1;
     case ASLC_STRING:
       if (!top) put(out, "\"", 1);
