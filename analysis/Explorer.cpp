@@ -108,6 +108,7 @@ struct Explorer::Impl {
   const SourceManager& sources;
   const std::vector<PlanCode>& code;
   std::vector<Origin>& origins;
+  const bool someAtomic;  // some plan is atomic
   std::vector<TriggerKey> keys;
   std::map<TriggerKey, u16> keyIds;
   std::vector<std::vector<u16>> keyPlans;  // key id -> plans, source order
@@ -144,7 +145,8 @@ struct Explorer::Impl {
   }
 
   Impl(const Program& p, const SourceManager& s, const std::vector<PlanCode>& c, std::vector<Origin>& o)
-      : program(p), sources(s), code(c), origins(o) {}
+      : program(p), sources(s), code(c), origins(o),
+        someAtomic(std::any_of(c.begin(), c.end(), [](const PlanCode& plan) { return plan.atomic; })) {}
 
   u16 keyId(const TriggerKey& key) {
     auto [it, inserted] = keyIds.emplace(key, static_cast<u16>(keys.size()));
@@ -289,8 +291,9 @@ struct Explorer::Impl {
   }
 
   // Jason's atomic intentions: one whose stack holds an atomic plan.
+  // (Every state asks: a program without atomic plans skips the scan.)
   bool isAtomic(const Intention& i) const {
-    return std::any_of(i.stack.begin(), i.stack.end(), [&](const Frame& f) { return code[f.plan].atomic; });
+    return someAtomic && std::any_of(i.stack.begin(), i.stack.end(), [&](const Frame& f) { return code[f.plan].atomic; });
   }
 
   void eventStep(State s, std::vector<State>& out) {
