@@ -14,7 +14,11 @@
 # 2. `ASLC analyze CASE.asl --target TARGET --format json` gives the static
 #    bounds; every observed maximum in stats.json (intention_stack_depth,
 #    intentions, events, beliefs) must be <= its bound, and equal to it for
-#    the keys of a `// tight: key1 key2` line.
+#    the keys of a `// tight: key1 key2` line. On the RP2040 the analysis
+#    uses the emulator's cycle table (`--timing emulator`; but for the
+#    tables), and the cycles
+#    rp2040js counts for each phase, and the stack of one reasoning cycle,
+#    must be within their latency bounds too.
 #
 # A case with a `// name: NAME` line runs as the agent NAME (`--name`):
 # Jason's runner names its agent, and `.my_name` answers that name.
@@ -88,13 +92,8 @@ if [[ ! -f $expected ]]; then
   exit 1
 fi
 
-json_tool=
-if command -v python3 >/dev/null 2>&1; then
-  json_tool=python3
-elif command -v node >/dev/null 2>&1; then
-  json_tool=node
-else
-  echo "FAIL $label: neither python3 nor node is available to read JSON"
+if ! command -v python3 >/dev/null 2>&1; then
+  echo "FAIL $label: python3 is needed to read JSON"
   exit 1
 fi
 
@@ -138,78 +137,75 @@ if [[ ! -f stats.json ]]; then
     failed=1
   fi
 else
-  "$aslc" analyze "$case_file" --target "$target" --format json >analysis.json 2>analysis.err
+  # On the RP2040 the latency bound too, from the emulator's cycle table:
+  # the run counts the same cycles (the phases' own code). Not for the
+  # tables yet: their code has paths LLVM made unreachable, which the
+  # latency analysis cannot tell from a fall off the end.
+  timing=()
+  [[ $target == rp2040 && -z $tables ]] && timing=(--timing emulator)
+  "$aslc" analyze "$case_file" --target "$target" "${timing[@]}" --format json >analysis.json 2>analysis.err
   astatus=$?
   if [[ $astatus != 0 ]]; then
     echo "FAIL $label: aslc analyze exited with $astatus"
     cat analysis.err
     failed=1
-  else
-    keys="intention_stack_depth intentions events beliefs"
-    if [[ $json_tool == python3 ]]; then
-      python3 - "$keys" "$tight" <<'EOF'
+  elif ! python3 - "$tight" "${timing[*]}" <<'EOF'
 import json, sys
-keys = sys.argv[1].split()
-tight = sys.argv[2].split()
+tight = sys.argv[1].split()
+timed = sys.argv[2] != ""
+keys = ["intention_stack_depth", "intentions", "events", "beliefs"]
 ok = True
-def load(path):
-    with open(path) as f:
-        return json.load(f)
+def fail(message):
+    global ok
+    print("FAIL: " + message)
+    ok = False
 try:
-    stats = load("stats.json")
-    bounds = load("analysis.json")
+    stats = json.load(open("stats.json"))
+    bounds = json.load(open("analysis.json"))
 except (OSError, ValueError) as e:
     print("FAIL: cannot read JSON: %s" % e)
     sys.exit(1)
+def integer(value):
+    return isinstance(value, int) and not isinstance(value, bool)
 for k in tight:
     if k not in keys:
-        print("FAIL: unknown key '%s' in the '// tight:' line" % k)
-        ok = False
+        fail("unknown key '%s' in the '// tight:' line" % k)
 for k in keys:
     o, b = stats.get(k), bounds.get(k)
-    if not isinstance(o, int) or isinstance(o, bool):
-        print("FAIL: stats.json has no integer '%s'" % k)
-        ok = False
-    elif not isinstance(b, int) or isinstance(b, bool):
-        print("FAIL: the analysis has no integer bound '%s'" % k)
-        ok = False
+    if not integer(o):
+        fail("stats.json has no integer '%s'" % k)
+    elif not integer(b):
+        fail("the analysis has no integer bound '%s'" % k)
     elif o > b:
-        print("FAIL: %s observed %d exceeds the static bound %d" % (k, o, b))
-        ok = False
+        fail("%s observed %d exceeds the static bound %d" % (k, o, b))
     elif k in tight and o != b:
-        print("FAIL: %s observed %d, but the bound %d is marked tight" % (k, o, b))
-        ok = False
+        fail("%s observed %d, but the bound %d is marked tight" % (k, o, b))
     else:
         print("  %-22s observed %d, bound %d%s" % (k, o, b, " (tight)" if k in tight else ""))
+if timed:
+    bound, seen = bounds.get("cycles", {}), stats.get("cycles", {})
+    for k in ("belief_update", "plan_selection", "intention_step"):
+        b, o = bound.get(k, {}).get("cycles"), seen.get(k)
+        if not isinstance(b, (int, float)) or not isinstance(o, (int, float)):
+            fail("no %s cycles in %s" % (k, "stats.json" if o is None else "the analysis"))
+        elif o > b:
+            fail("%s took %d cycles, over the latency bound %d" % (k, o, b))
+        else:
+            print("  %-22s observed %d, bound %d cycles" % (k, o, b))
+    # The stack of one reasoning cycle; its bound is the same from the
+    # decoded prologues and from LLVM's frame records.
+    b, o = bound.get("stack", {}), seen.get("stack", {}).get("bytes")
+    if not integer(o) or not integer(b.get("bytes")) or not 0 < o <= b["bytes"]:
+        fail("stack: observed %s bytes, bound %s" % (o, b.get("bytes")))
+    elif b["bytes"] != b.get("recorded_bytes"):
+        fail("stack bound %d bytes, but LLVM's frame records give %s" % (b["bytes"], b.get("recorded_bytes")))
+    else:
+        print("  %-22s observed %d, bound %d bytes" % ("stack", o, b["bytes"]))
 sys.exit(0 if ok else 1)
 EOF
-    else
-      node - "$keys" "$tight" <<'EOF'
-const fs = require("fs");
-const keys = process.argv[2].split(/\s+/).filter(Boolean);
-const tight = process.argv[3].split(/\s+/).filter(Boolean);
-let ok = true, stats, bounds;
-try {
-  stats = JSON.parse(fs.readFileSync("stats.json", "utf8"));
-  bounds = JSON.parse(fs.readFileSync("analysis.json", "utf8"));
-} catch (e) {
-  console.log("FAIL: cannot read JSON: " + e.message);
-  process.exit(1);
-}
-for (const k of tight)
-  if (!keys.includes(k)) { console.log(`FAIL: unknown key '${k}' in the '// tight:' line`); ok = false; }
-for (const k of keys) {
-  const o = stats[k], b = bounds[k];
-  if (!Number.isInteger(o)) { console.log(`FAIL: stats.json has no integer '${k}'`); ok = false; }
-  else if (!Number.isInteger(b)) { console.log(`FAIL: the analysis has no integer bound '${k}'`); ok = false; }
-  else if (o > b) { console.log(`FAIL: ${k} observed ${o} exceeds the static bound ${b}`); ok = false; }
-  else if (tight.includes(k) && o !== b) { console.log(`FAIL: ${k} observed ${o}, but the bound ${b} is marked tight`); ok = false; }
-  else console.log(`  ${k.padEnd(22)} observed ${o}, bound ${b}${tight.includes(k) ? " (tight)" : ""}`);
-}
-process.exit(ok ? 0 : 1);
-EOF
-    fi
-    [[ $? == 0 ]] || { echo "FAIL $label: observed maxima do not match the static bounds"; failed=1; }
+  then
+    echo "FAIL $label: observed maxima exceed the static bounds"
+    failed=1
   fi
 fi
 

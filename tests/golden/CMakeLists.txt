@@ -42,9 +42,12 @@ foreach(test ${ast_tests})
 endforeach()
 
 # Every diagnostic kind in support/DiagnosticKinds.def must be produced by
-# some test.
-add_test(NAME golden.every_diagnostic_kind_is_tested
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coverage.sh $<TARGET_FILE:aslc> ${PROJECT_SOURCE_DIR})
+# some test (released build only: it reruns the golden programs, which the
+# sanitized build runs as its own tests).
+if(NOT ASLC_SANITIZE)
+  add_test(NAME golden.every_diagnostic_kind_is_tested
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coverage.sh $<TARGET_FILE:aslc> ${PROJECT_SOURCE_DIR})
+endif()
 
 # The reference program's syntax tree.
 add_test(NAME golden.ast.maze_example

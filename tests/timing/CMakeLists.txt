@@ -11,11 +11,12 @@ target_compile_definitions(aslc_timing_tests PRIVATE ASLC_TEST_ROOT="${PROJECT_S
 aslc_warnings(aslc_timing_tests)
 gtest_discover_tests(aslc_timing_tests TEST_PREFIX timing. DISCOVERY_MODE PRE_TEST PROPERTIES LABELS timing TIMEOUT 300)
 
-# The conformance and bounds legs check soundness on every program of those suites;
-# under the sanitizers the maze leg runs the same analysis code.
+# The bounds leg checks soundness on every program of tests/bounds (each
+# conformance case checks its own, tests/conformance/run-case.sh); under the
+# sanitizers the maze leg runs the same analysis code.
 set(timing_suites maze)
 if(NOT ASLC_SANITIZE)
-  list(APPEND timing_suites conformance bounds)
+  list(APPEND timing_suites bounds)
 endif()
 foreach(suite ${timing_suites})
   add_test(NAME timing.soundness.${suite}

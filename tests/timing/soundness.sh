@@ -9,10 +9,10 @@
 # reasoning cycle (`cycles.stack.bytes`), whose bound must also be the same
 # from the decoded prologues and from LLVM's frame records.
 #   maze:        the maze agent on every example maze
-#   conformance: every conformance program (each must be bounded: a program
-#                without a bound fails)
-#   bounds:      every program of tests/bounds the same way
-# Usage: soundness.sh ASLC SOURCE_DIR maze|conformance|bounds
+#   bounds:      every program of tests/bounds (each must be bounded: a
+#                program without a bound fails); the conformance cases
+#                check theirs in tests/conformance/run-case.sh
+# Usage: soundness.sh ASLC SOURCE_DIR maze|bounds
 set -euo pipefail
 aslc=$1
 root=$2
