@@ -17,7 +17,7 @@ namespace {
 
 // The most solutions a query has: a belief literal one per belief held, a
 // rule the sum over its clauses and beliefs, an internal action what
-// LibrarySolutions says, a conjunction the product, a disjunction the sum.
+// LibrarySolutions says (a query action one), a conjunction the product, a disjunction the sum.
 // Unknown (nullopt) through recursive rules or beyond kMaxForSolutions.
 class Counter {
  public:
@@ -36,6 +36,8 @@ class Counter {
     if (!l || l->functorKind == FunctorKind::True) return 1;  // a relation, `not`, `true`
     if (l->functorKind == FunctorKind::False) return 0;
     if (l->isInternalAction()) {
+      // .findall, .setof and .count hold once, whatever their query finds.
+      if (const CompiledAction* a = findCompiledAction(l->functor); a && a->query >= 0) return 1;
       auto it = library_.find(l);
       return it == library_.end() ? std::nullopt : capped(it->second);
     }
@@ -143,6 +145,7 @@ std::vector<const Literal*> countCalls(const Term& term) {
 
 std::vector<const Literal*> countCalls(const Plan& plan) {
   std::vector<const Literal*> out;
+  if (plan.context) collectCounts(*plan.context, out);
   if (!plan.body) return out;
   forEachFormula(*plan.body, [&](const Formula& f) {
     if (f.term) collectCounts(*f.term, out);

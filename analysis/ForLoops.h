@@ -38,8 +38,9 @@ std::optional<std::uint64_t> querySolutions(const ast::Term& query, const Progra
 
 // The calls of the function `.count(Q)` in `term` (Q a query, as in a
 // context), outermost first. In a plan body each is searched when its
-// formula runs, into a frame cell of its own after the loops' (one per
-// call of the body: countCalls).
+// formula runs, in a context when the search reaches the relation it is
+// in, into a frame cell of its own after the loops' (one per call of the
+// context and the body: countCalls).
 std::vector<const ast::Literal*> countCalls(const ast::Term& term);
 std::vector<const ast::Literal*> countCalls(const ast::Plan& plan);
 

@@ -155,7 +155,14 @@ class Bounder {
 const CompiledAction* libraryGoal(const Term& t) {
   const auto* l = t.as<Literal>();
   const CompiledAction* a = l && l->isInternalAction() ? findCompiledAction(l->functor) : nullptr;
-  return a && a->query < 0 ? a : nullptr;  // a query action is a step of a plan body (the profile check)
+  return a && a->query < 0 ? a : nullptr;  // a query action is a search of its own
+}
+
+const Term* searchedQuery(const Term& t) {
+  const auto* l = t.as<Literal>();
+  const CompiledAction* a = l && l->isInternalAction() ? findCompiledAction(l->functor) : nullptr;
+  if (!a || a->query < 0 || l->args.size() <= static_cast<std::size_t>(a->query)) return nullptr;
+  return l->args[argumentAt(a->query, l->args.size())].get();
 }
 
 LibrarySolutions librarySolutions(const Program& program, const std::vector<FrameLayout>& frames,

@@ -20,8 +20,13 @@ namespace aslc::analysis {
 // Per goal: its most solutions (1 for an action with one).
 using LibrarySolutions = std::map<const ast::Literal*, unsigned>;
 
-// The compiled action `t` calls as a goal, or null (a belief, a rule, .print).
+// The compiled action `t` calls as a goal, or null (a belief, a rule,
+// .print, a query action).
 const CompiledAction* libraryGoal(const ast::Term& t);
+
+// The query `t` searches if it calls .findall, .setof or .count (a step,
+// or a goal of a context), or null.
+const ast::Term* searchedQuery(const ast::Term& t);
 
 // The most solutions of every goal. One whose solutions cannot be bounded
 // (a .range whose bounds the analysis does not know, or with a step of 0;

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "analysis/ForLoops.h"
+#include "analysis/LibraryGoals.h"
 #include "frontend/AstWalk.h"
 #include "frontend/StandardLibrary.h"
 #include "support/StableSort.h"
@@ -106,6 +107,10 @@ class Sizer {
     } else if (const auto* u = t.as<Unary>(); u && u->op == UnaryOp::Not) {
       if (!top) size.nodes += 1, size.choices += 1;
       walk(*u->operand, depth, cycle, top, size, callee);
+    } else if (const Term* searched = top ? searchedQuery(t) : nullptr) {
+      walk(*searched, depth, cycle, top, size, callee);  // .findall in a context: its calls live beside the others
+    } else if (std::vector<const Literal*> counts = top ? countCalls(t) : std::vector<const Literal*>{}; !counts.empty()) {
+      for (const Literal* count : counts) walk(*count->args[0], depth, cycle, top, size, callee);  // so do .count(Q)'s
     } else if (const Signature* called = rule(t)) {
       size.nodes += 1;                  // its exit
       size.choices += top ? 2 : 1;      // its next clause; where a top call starts
@@ -178,10 +183,8 @@ void forEachQuery(const Body& body, Fn&& fn) {
   for (const Formula& f : body.formulas) {
     if (f.kind == FormulaKind::Test && f.term) fn(*f.term);
     // The query of .findall, .setof, .count.
-    const auto* call = f.kind == FormulaKind::Action && f.term ? f.term->as<Literal>() : nullptr;
-    const CompiledAction* action = call && call->isInternalAction() ? findCompiledAction(call->functor) : nullptr;
-    if (action && action->query >= 0 && call->args.size() > static_cast<std::size_t>(action->query)) {
-      fn(*call->args[argumentAt(action->query, call->args.size())]);
+    if (f.kind == FormulaKind::Action && f.term) {
+      if (const Term* searched = searchedQuery(*f.term)) fn(*searched);
     }
     // The queries of the function .count(Q), searched where the formula runs.
     auto counted = [&](const Term& t) {

@@ -205,8 +205,9 @@ TEST(StandardLibrary, NoFunctionPassesUnevaluated) {
                                       "+!g : X = " + call + " <- true.\n", "r(X) :- X > " + call + ".\n",
                                       "+!g <- X = [1, " + call + "].\n"}) {
       bool compiled = findFunction(f.substr(0, slash), arity)->status == LibraryStatus::Compiled;
-      // .count(Q) is compiled in plan bodies only.
-      if (f == ".count/1" && source.rfind("+!g <-", 0) != 0) compiled = false;
+      // .count(Q) is compiled in plan bodies and in the relations of contexts.
+      bool searched = source.rfind("+!g <-", 0) == 0 || source.rfind("+!g : X =", 0) == 0;
+      if (f == ".count/1" && !searched) compiled = false;
       EXPECT_EQ(profileOf(source), compiled ? std::vector<DiagId>{} : std::vector<DiagId>{DiagId::UnsupportedFunction})
           << source;
     }

@@ -1,11 +1,9 @@
-// The function .count(Q) and the query actions are compiled in plan bodies only (docs/language.md,
-// "Queries of the belief base"): in a context it is an error.
+// The function .count(Q) and the query actions are compiled in plan bodies and
+// contexts (docs/language.md, "Queries of the belief base"): in a rule they are an error.
 b(1).
 !go.
-+!go : .count(b(_)) > 0 <- .print(.count(b(_))).
-// expected-error@-1:8 {{arithmetic function '.count/1' is not supported by the embedded profile: outside plan bodies (a context, a rule) the query it counts is not compiled yet}}
-// So are the query actions, in a context and in a rule.
-+!go2 : .findall(X, b(X), L) <- .print(L).
-// expected-error@-1:9 {{internal action '.findall' in a context or rule is not supported by the embedded profile: the query it searches is compiled in plan bodies; in contexts and rules it is not implemented yet}}
++!go : .count(b(_)) > 0 & .findall(X, b(X), L) <- .print(.count(b(_)), L).
 r(N) :- .count(b(_), N).
-// expected-error@-1:9 {{internal action '.count' in a context or rule is not supported}}
+// expected-error@-1:9 {{internal action '.count' in a rule is not supported by the embedded profile: the query it searches is compiled in plan bodies and contexts; in rules it is not implemented yet}}
+s(N) :- N = .count(b(_)) + 1.
+// expected-error@-1:13 {{arithmetic function '.count/1' is not supported by the embedded profile: in a rule, or in a context outside a relation, the query it counts is not compiled yet}}
