@@ -23,6 +23,14 @@ void addVariables(const Term& t, Names& into) {
 void boundByLibraryCall(const Literal& l, Names& bound) {
   const CompiledAction* a = findCompiledAction(l.functor);
   if (!a) return;
+  if (auto waited = waitedTrigger(l)) {
+    // The event binds the literal's variables (after a timeout that goes
+    // on, with a third argument, they stay unbound: docs/language.md);
+    // the third argument is the time it took.
+    addVariables(*waited->literal, bound);
+    if (l.args.size() > 2) addVariables(*l.args[2], bound);
+    return;
+  }
   std::size_t n = l.args.size();
   for (std::size_t k = 0; k < n; ++k) {
     const Term& arg = *l.args[k];

@@ -366,7 +366,7 @@ void sizeMemory(Bounds& b) {
   b.ram.push_back({"agent state", 1, kStateBytes, 0});
   b.ram.push_back({"event queue", b.events, eventSlotBytes(b.eventCells), 0});
   b.ram.push_back({"intentions", b.intentions, intentionSlotBytes(b.stackDepth, b.frameCells), runQueueBytes(b.intentions)});
-  if (b.waits) b.ram.push_back({"wake times", b.intentions, kWakeTimeBytes, 0});
+  if (b.waits) b.ram.push_back({"wake times", b.intentions, waitBytes(b.eventWaits), 0});
   if (!b.solver.empty()) {
     b.ram.push_back({"rule solver", 1, solverBytes(b.solver.cells, b.solver.nodes, b.solver.choices), 0});
   }
@@ -415,6 +415,8 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
   TermWidths widths = computeTermWidths(program, flows, percepts, diags, b.complete, &held);
   for (const PlanCode& plan : code) {
     b.waits = b.waits || std::any_of(plan.steps.begin(), plan.steps.end(), [](const Step& s) { return s.waits; });
+    b.eventWaits = b.eventWaits || std::any_of(plan.steps.begin(), plan.steps.end(),
+                                               [](const Step& s) { return s.waits && s.event; });
   }
   for (const PlanCode& plan : code) {
     // Terms are built on the C stack while a formula runs; a frame keeps

@@ -43,8 +43,12 @@ constexpr std::uint64_t runQueueBytes(std::uint64_t intentions) {
   return (2 * intentions + kAlignment - 1) / kAlignment * kAlignment;
 }
 constexpr std::uint64_t beliefSlotBytes(std::uint64_t cells) { return cells * kCellBytes; }
-// An agent that calls `.wait`: a 64-bit wake time per intention slot.
+// An agent that calls `.wait`: a 64-bit wake time per intention slot; one
+// that waits for an event also the event (its literal and trigger, 32 bits
+// each) and the time the wait started (runtime/src/cycle.c, wait_of).
 inline constexpr std::uint64_t kWakeTimeBytes = 8;
+inline constexpr std::uint64_t kEventWaitBytes = 24;
+constexpr std::uint64_t waitBytes(bool events) { return events ? kEventWaitBytes : kWakeTimeBytes; }
 // A predicate with rules counts its initial beliefs in each group after
 // the first (analysis/Rules.h, BeliefOrder), 32 bits each, after its beliefs.
 inline constexpr std::uint64_t kBeliefGroupBytes = 4;
@@ -94,8 +98,10 @@ struct Bounds {
   LibrarySolutions librarySolutions;
   std::vector<BeliefBound> beliefs;
   unsigned beliefsTotal = 0;
-  // Some plan calls `.wait`: each intention slot keeps the time its wait ends.
+  // Some plan calls `.wait`: each intention slot keeps the time its wait
+  // ends; some `.wait` waits for an event: and the event.
   bool waits = false;
+  bool eventWaits = false;
   std::vector<StructureSize> ram;
   std::uint64_t ramBytes = 0;
   std::size_t statesExplored = 0;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "analysis/Checks.h"
+#include "analysis/ForLoops.h"
 #include "frontend/AstWalk.h"
 #include "frontend/StandardLibrary.h"
 #include "support/DiagnosticBuffer.h"
@@ -395,6 +396,17 @@ class Checker {
   // variables it read whole.
   void libraryCall(const Literal& l, const CompiledAction& a, Env& env, const std::string& need) {
     std::size_t n = l.args.size();
+    if (auto waited = waitedTrigger(l)) {
+      // .wait({+b(X)}, T, E): T is a number; the event binds X (with E, the
+      // milliseconds it took, an int, a timeout goes on with X unbound,
+      // which Jason's programs take in their stride: docs/language.md).
+      if (n > 1) numberOperand(2, "internal action", l.functor, value(*l.args[1], env, &need), Type::Number, l.args[1]->range);
+      bindAll(*waited->literal, env);
+      if (n < 3) return;
+      bindAll(*l.args[2], env);
+      if (const auto* v = l.args[2]->as<Variable>(); v && !v->anonymous()) env.learn(v->name, {Type::Int, v->range});
+      return;
+    }
     if (a.query >= 0) {
       // .findall, .setof, .count: the query as a context; the template's
       // variables must be bound by it (or before), and only the result is
@@ -578,9 +590,15 @@ class Checker {
   }
 
   // True if every named variable in `t` is bound; `_` never needs a value.
+  // The variables of a `.count(Q)` are its query's own: the call is an int.
   static bool ground(const Term& t, const Env& env) {
+    std::vector<const Literal*> counts = countCalls(t);
+    auto counted = [&](SourceRange at) {
+      return std::any_of(counts.begin(), counts.end(),
+                         [&](const Literal* c) { return c->range.begin <= at.begin && at.end <= c->range.end; });
+    };
     bool all = true;
-    forEachVariable(t, [&](const std::string& name, SourceRange) { all = all && env.bound(name); });
+    forEachVariable(t, [&](const std::string& name, SourceRange at) { all = all && (env.bound(name) || counted(at)); });
     return all;
   }
 

@@ -35,6 +35,13 @@ class Compiler {
     return TriggerKey{op, type, std::move(*signature)};
   }
 
+  // A compiled action; `.wait` suspends the intention, for a time or until
+  // the event it names.
+  void waitOrCall(const CompiledAction& action, const Literal& call, const Formula& f) {
+    auto waited = waitedTrigger(call);
+    emit(StepKind::Library, f, waited ? key(waited->op, waited->type, *waited->literal) : std::nullopt).waits = action.suspends;
+  }
+
   void formula(const Formula& f) {
     switch (f.kind) {
       case FormulaKind::Action: {
@@ -44,7 +51,7 @@ class Compiler {
           else if (l->functor == ".stopMAS") emit(StepKind::Halt, f);
           else if (l->functor == ".abolish" && l->args.size() == 1)
             emit(StepKind::Abolish, f, key(TriggerOp::Remove, TriggerType::Belief, *l->args[0]));
-          else if (const CompiledAction* a = findCompiledAction(l->functor)) emit(StepKind::Library, f).waits = a->suspends;
+          else if (const CompiledAction* a = findCompiledAction(l->functor)) waitOrCall(*a, *l, f);
           else if (std::uint8_t drops = dropBitsOf(l->functor)) emit(StepKind::Drop, f).drops = drops;
           else emit(StepKind::Print, f);
         } else {

@@ -57,7 +57,8 @@ struct Step {
   bool bindsBack = false;
   std::uint8_t drops = 0;  // Drop: DropBits
   // Library: `.wait`, whose intention waits, out of the run queue, until
-  // some later cycle wakes it.
+  // some later cycle wakes it; for an event (`event`: `.wait({+b(X)})`), or
+  // a time.
   bool waits = false;
 };
 

@@ -135,7 +135,9 @@ void printBoundsText(const Bounds& b, const std::string& file, std::ostream& out
             std::to_string(b.solver.choices) + " choice points" + recursion(b.ruleDepths));
   }
   if (const StructureSize* wakes = structure("wake times")) {
-    row("wake times", "", std::to_string(wakes->bytes()), "8 bytes per intention: the agent calls .wait");
+    row("wake times", "", std::to_string(wakes->bytes()),
+        b.eventWaits ? "24 bytes per intention: the agent waits for events with .wait"
+                     : "8 bytes per intention: the agent calls .wait");
   }
   const StructureSize* agent = structure("agent state");
   row("agent state", "", agent ? std::to_string(agent->bytes()) : "-", "");

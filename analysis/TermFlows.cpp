@@ -233,6 +233,13 @@ class Collector : public BindingVisitor {
       use(Flow::Belief, *l.args[0], false, bound, true);  // a pattern, as -b's
       return;
     }
+    if (auto waited = waitedTrigger(l)) {
+      // The event's belief meets the literal, as a query's would (or the
+      // removed one, as -b's pattern); a goal's, as a trigger's would.
+      use(waited->type == TriggerType::Belief ? Flow::Belief : Flow::Goal, *waited->literal, false, bound, true);
+      for (std::size_t k = 1; k < l.args.size(); ++k) printed.push_back({l.args[k].get(), plan_});
+      return;
+    }
     for (std::size_t k = 0; k < l.args.size(); ++k) {
       // A query is solved as a context is: its literals meet the beliefs.
       if (a && a->query >= 0 && argumentAt(a->query, l.args.size()) == k) conditionParts(*l.args[k], bound);

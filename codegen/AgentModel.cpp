@@ -67,6 +67,7 @@ class Lowerer {
     model_.stackCapacity = bounds_.stackDepth;
     model_.frameCells = bounds_.frameCells;
     model_.waits = bounds_.waits;
+    model_.eventWaits = bounds_.eventWaits;
     model_.ramBytes = bounds_.ramBytes;
     model_.solver = bounds_.solver;
     const Agent& agent = program_.agent();
@@ -102,8 +103,9 @@ class Lowerer {
       TriggerKey add{TriggerOp::Add, TriggerType::Belief, p.signature};
       TriggerKey remove{TriggerOp::Remove, TriggerType::Belief, p.signature};
       bool changed = changedByBody_.contains(p.signature);
-      if (changed || !program_.plansFor(add).empty()) p.addTrigger = trigger(add);
-      if (changed || !program_.plansFor(remove).empty()) p.removeTrigger = trigger(remove);
+      // A .wait for the change has made its trigger already.
+      if (changed || !program_.plansFor(add).empty() || triggers_.contains(add)) p.addTrigger = trigger(add);
+      if (changed || !program_.plansFor(remove).empty() || triggers_.contains(remove)) p.removeTrigger = trigger(remove);
     }
     checkStorage();
     checkRuntimeLimits();
@@ -132,7 +134,7 @@ class Lowerer {
     if (it != triggers_.end()) return it->second;
     auto id = static_cast<std::uint16_t>(model_.triggers.size());
     triggers_.emplace(key, id);
-    TriggerModel t{key, kindOf(key).value_or(kAddGoal), kNone, !program_.plansFor(key).empty(),
+    TriggerModel t{key, kindOf(key).value_or(kAddGoal), kNone, !program_.plansFor(key).empty(), false,
                    atom(key.signature.name), {}};
     model_.triggers.push_back(std::move(t));
     return id;
@@ -398,7 +400,24 @@ class Lowerer {
 
   // ------------------------------------------------------------ queries
 
+  // The search of `term`; each of its goals evaluates the `.count(Q)` calls
+  // of its arguments when the search reaches it.
   std::unique_ptr<Query> query(const Term& term, const Variables& vars) {
+    std::unique_ptr<Query> q = search(term, vars);
+    using K = Query::Kind;
+    if (q->kind == K::And || q->kind == K::Or || q->kind == K::Not || q->kind == K::Collect) return q;
+    for (const Literal* count : analysis::countCalls(term)) {
+      auto cell = countCells_.find(count);
+      if (cell == countCells_.end()) {
+        unsupported(count->range, "'.count' inside the query of another", "not compiled yet");
+        continue;
+      }
+      q->counts.push_back({query(*count->args[0], vars), cell->second});
+    }
+    return q;
+  }
+
+  std::unique_ptr<Query> search(const Term& term, const Variables& vars) {
     auto q = std::make_unique<Query>();
     if (const auto* b = term.as<Binary>()) {
       if (b->op == BinaryOp::And || b->op == BinaryOp::Or) {
@@ -424,6 +443,12 @@ class Lowerer {
       if (l->isInternalAction() && isPrint(l->functor)) {
         q->kind = Query::Kind::Print;
         q->pattern = pattern(l->args, &vars);
+        return q;
+      }
+      if (const CompiledAction* action = findCompiledAction(l->functor); l->isInternalAction() && action && action->query >= 0) {
+        q->kind = Query::Kind::Collect;
+        q->library = action;
+        collected(*l, vars, q->lhs, q->pattern);
         return q;
       }
       if (const CompiledAction* action = analysis::libraryGoal(*l)) {
@@ -452,6 +477,19 @@ class Lowerer {
     }
     unsupported(term.range, "this condition", "a condition is a belief, a relation, or a combination with & | not");
     return q;
+  }
+
+  // .findall, .setof, .count: the query is searched as a context is; the
+  // other arguments (the template, the result) are patterns one after another.
+  void collected(const Literal& call, const Variables& vars, std::unique_ptr<Query>& searched, PatternRef& args) {
+    std::size_t q = argumentAt(findCompiledAction(call.functor)->query, call.args.size());
+    searched = query(*call.args[q], vars);
+    args = {static_cast<std::uint32_t>(model_.pool.size()), 0};
+    for (std::size_t k = 0; k < call.args.size(); ++k) {
+      if (k == q) continue;
+      encode(*call.args[k], &vars, model_.pool);
+      args.count++;
+    }
   }
 
   // The most solutions of an internal action used as a goal (the analysis
@@ -618,7 +656,8 @@ class Lowerer {
   void lowerStep(const analysis::Step& step, StepModel& s, const Variables& vars, Resolve& resolve) {
     const Formula& f = *step.formula;
     const auto* literal = f.term ? f.term->as<Literal>() : nullptr;
-    if (step.kind != StepKind::Branch && f.term) addCounts(*f.term, s, vars);
+    // A search evaluates them where it reaches their goal (Query::counts).
+    if (step.kind != StepKind::Branch && step.kind != StepKind::Test && f.term) addCounts(*f.term, s, vars);
     auto beliefTarget = [&]() {
       s.id = predicate(step.event->signature);
       s.args = beliefArgs(*literal, &vars, step.kind == StepKind::RemoveBelief ? BeliefUse::Remove : BeliefUse::Write);
@@ -651,20 +690,24 @@ class Lowerer {
       case StepKind::Constraint: s.args = pattern(*f.term, &vars); return;
       case StepKind::Library: {
         s.library = findCompiledAction(literal->functor);
+        if (s.library->suspends) s.id = kNone;
+        if (auto waited = waitedTrigger(*literal); waited && step.event) {
+          // The event's trigger; the literal it must unify with, then the
+          // timeout and the elapsed time, one pattern after another.
+          s.id = trigger(*step.event);
+          model_.triggers[s.id].waited = true;
+          s.args = {static_cast<std::uint32_t>(model_.pool.size()), 0};
+          for (std::size_t k = 0; k < literal->args.size(); ++k) {
+            encode(k == 0 ? *waited->literal : *literal->args[k], &vars, model_.pool);
+            s.args.count++;
+          }
+          return;
+        }
         if (s.library->query < 0) {
           s.args = pattern(literal->args, &vars);
           return;
         }
-        // The query is searched as a context is; the other arguments (the
-        // template, the result) are patterns one after another.
-        std::size_t q = argumentAt(s.library->query, literal->args.size());
-        s.query = query(*literal->args[q], vars);
-        s.args = {static_cast<std::uint32_t>(model_.pool.size()), 0};
-        for (std::size_t k = 0; k < literal->args.size(); ++k) {
-          if (k == q) continue;
-          encode(*literal->args[k], &vars, model_.pool);
-          s.args.count++;
-        }
+        collected(*literal, vars, s.query, s.args);
         return;
       }
       case StepKind::Abolish: {
@@ -727,7 +770,6 @@ class Lowerer {
           }
         }
         if (!condition) return;
-        addCounts(*condition, s, vars);
         s.query = query(*condition, vars);
         if (f.kind == FormulaKind::While) {
           std::set<std::uint32_t> local;
@@ -891,7 +933,7 @@ StorageSizes storageSizes(const AgentModel& m) {
   s.runQueue = runQueueBytes(m.intentionCapacity);
   s.intentions = m.intentionCapacity * intentionSlotBytes(m.stackCapacity, m.frameCells);
   s.solver = solverBytes(m.solver.cells, m.solver.nodes, m.solver.choices);
-  s.wakeTimes = m.waits ? m.intentionCapacity * kWakeTimeBytes : 0;
+  s.wakeTimes = m.waits ? m.intentionCapacity * waitBytes(m.eventWaits) : 0;
   for (const PredicateModel& p : m.predicates) {
     s.beliefs.push_back(p.capacity ? kBeliefCountBytes + p.capacity * beliefSlotBytes(p.cells) + p.groups * kBeliefGroupBytes
                                    : 0);

@@ -67,6 +67,7 @@ struct TriggerModel {
   TriggerKind kind;
   std::uint16_t failure = kNone;  // +!g: the -!g trigger, if a -!g plan exists
   bool hasPlans = false;
+  bool waited = false;  // a .wait waits for it: its changes are noticed even without a plan
   std::uint32_t nameAtom = 0;
   std::vector<std::uint16_t> plans;  // model plan indices, source order
 };
@@ -96,13 +97,26 @@ struct ClauseModel {
 // at most `solutions` times.
 struct Query {
   // Print: .print or .println, which prints its arguments each time the
-  // search reaches it and holds once.
-  enum class Kind { True, False, Belief, Rule, Test, And, Or, Not, Library, Print } kind = Kind::True;
+  // search reaches it and holds once. Collect: .findall, .setof or .count
+  // as a goal, which searches every solution of `lhs` and holds once, with
+  // its result bound.
+  enum class Kind { True, False, Belief, Rule, Test, And, Or, Not, Library, Print, Collect } kind = Kind::True;
   std::uint32_t predicate = 0;  // Belief
-  PatternRef pattern;           // Belief, Library, Print: the arguments; Rule: one kCall cell; Test: one relational expression
-  const CompiledAction* library = nullptr;  // Library
+  // Belief, Library, Print: the arguments; Rule: one kCall cell; Test: one
+  // relational expression; Collect: the template (but for .count), then the result.
+  PatternRef pattern;
+  const CompiledAction* library = nullptr;  // Library, Collect
   std::uint32_t solutions = 1;              // Library
   std::unique_ptr<Query> lhs, rhs;
+  // The calls of the function .count(Q) a formula or a goal evaluates: each
+  // query is searched before it, and its count written (an int) to its
+  // frame cell, which the patterns read. A goal of a search (but And, Or,
+  // Not, Collect) evaluates those of its arguments when the search reaches it.
+  struct Count {
+    std::unique_ptr<Query> query;
+    std::uint32_t cell;
+  };
+  std::vector<Count> counts;
 };
 
 // A `for` head: the solutions of its query, found when the loop starts,
@@ -141,14 +155,9 @@ struct StepModel {
   // A `for` head resets the loop's variables before each iteration too.
   std::vector<std::uint32_t> resetVars;
   std::optional<LoopModel> loop;  // a `for` head
-  // The calls of the function .count(Q) the step evaluates: each query is
-  // searched when the step runs, before anything else, and its count
-  // written (an int) to its frame cell, which the step's patterns read.
-  struct Count {
-    std::unique_ptr<Query> query;
-    std::uint32_t cell;
-  };
-  std::vector<Count> counts;
+  // The calls of the function .count(Q) the step evaluates, searched when
+  // the step runs, before anything else.
+  std::vector<Query::Count> counts;
 };
 
 struct PlanModel {
@@ -195,6 +204,7 @@ struct AgentModel {
   unsigned eventCapacity = 0, eventCells = 0;
   unsigned intentionCapacity = 0, stackCapacity = 0, frameCells = 0;
   bool waits = false;  // some plan calls .wait: the intentions' wake times are stored
+  bool eventWaits = false;  // some .wait waits for an event: and the event
   std::uint64_t ramBytes = 0;  // the analysis' figure, which the storage must match
 };
 

@@ -223,6 +223,17 @@ class Emitter {
   };
 
   Goal emitQuery(const Query& q, const Scope& s, BasicBlock* success, BasicBlock* failure) {
+    Goal goal = emitGoal(q, s, success, failure);
+    if (q.counts.empty()) return goal;
+    // The goal's `.count(Q)` calls first, each time the search reaches it.
+    BasicBlock* entry = block("counts");
+    b_.SetInsertPoint(entry);
+    for (const Query::Count& count : q.counts) emitCount(count, s, false);
+    b_.CreateBr(goal.entry);
+    return {entry, goal.retry};
+  }
+
+  Goal emitGoal(const Query& q, const Scope& s, BasicBlock* success, BasicBlock* failure) {
     switch (q.kind) {
       case Query::Kind::True: {
         BasicBlock* entry = block("true");
@@ -282,6 +293,20 @@ class Emitter {
       // The solver keeps the call's choice points for the retry.
       case Query::Kind::Rule: return emitCalledQuery("rule", rtRuleFirst_, rtRuleNext_, q, s, success, failure);
       case Query::Kind::Library: return emitLibraryQuery(q, s, success, failure);
+      case Query::Kind::Collect: {
+        // Holds once, with the result bound; a retry undoes that.
+        Value* mark = entryAlloca(i32_, "collect.mark");
+        BasicBlock* entry = block("collect");
+        BasicBlock* retry = block("collect.retry");
+        b_.SetInsertPoint(entry);
+        b_.CreateStore(b_.CreateLoad(i32_, trailCount(s)), mark);
+        Value* ok = emitBag(*q.library, *q.lhs, q.pattern, s, failure, false);
+        b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), success, failure);
+        b_.SetInsertPoint(retry);
+        b_.CreateCall(rtUndo_, {s.vars, s.trail, b_.CreateLoad(i32_, mark)});
+        b_.CreateBr(failure);
+        return {entry, retry};
+      }
       case Query::Kind::Print: {  // prints, and holds once
         BasicBlock* entry = block("print");
         b_.SetInsertPoint(entry);
@@ -359,7 +384,8 @@ class Emitter {
   }
 
   static bool callsRule(const Query& q) {
-    return q.kind == Query::Kind::Rule || (q.lhs && callsRule(*q.lhs)) || (q.rhs && callsRule(*q.rhs));
+    return q.kind == Query::Kind::Rule || (q.lhs && callsRule(*q.lhs)) || (q.rhs && callsRule(*q.rhs)) ||
+           std::any_of(q.counts.begin(), q.counts.end(), [](const Query::Count& c) { return callsRule(*c.query); });
   }
 
   // A query that calls rules starts with an empty solver: a query before it
@@ -804,7 +830,7 @@ class Emitter {
 
   void emitStep(const StepModel& step, const Scope& s, Value* intention, Value* pcPtr) {
     Value* p = s.program;
-    for (const StepModel::Count& count : step.counts) emitCount(count, s);
+    for (const Query::Count& count : step.counts) emitCount(count, s, true);
     switch (step.kind) {
       case StepKind::Print:
         b_.CreateCall(rtPrint_, {p, patternPtr(step.args), u32(step.args.count), s.vars});
@@ -821,6 +847,13 @@ class Emitter {
       }
       case StepKind::Library: {
         if (step.query) return emitCollect(step, s, pcPtr);
+        if (step.library->suspends && step.id != kNone) {
+          // .wait for an event: uint32_t f(p, trigger, args, count, vars, intention), an outcome.
+          Function* f = declare("aslc_rt_ia_wait_event", i32_, {ptr_, i32_, ptr_, i32_, ptr_, i32_});
+          setPc(pcPtr, step.next);
+          b_.CreateRet(b_.CreateCall(f, {p, u32(step.id), patternPtr(step.args), u32(step.args.count), s.vars, intention}));
+          return;
+        }
         if (step.library->suspends) {
           // uint32_t f(p, args, count, vars, intention): an outcome; the intention goes on after it.
           Function* f = declare(std::string(step.library->runtime), i32_, {ptr_, ptr_, i32_, ptr_, i32_});
@@ -960,57 +993,85 @@ class Emitter {
   }
 
   // Every solution of `q`, for a formula that takes them all (a `for`
-  // head, .findall): from the current block, with an empty trail and
-  // solver and `unbound` unbound, `each` emits what a solution does, under
-  // its bindings; the search then retries, and goes to `done` (the query's
-  // bindings undone) when no solution is left.
+  // head, .findall): from the current block, `each` emits what a solution
+  // does, under its bindings; the search then retries, and goes to `done`
+  // (the query's bindings undone) when no solution is left. A search of
+  // its own (`fresh`) starts with an empty trail and solver and `unbound`
+  // unbound; one inside a query keeps the bindings and choice points of
+  // the goals before it (it leaves none of its own: it runs to its end).
   template <class Each>
   void emitAllSolutions(const Query& q, const Scope& s, const std::vector<std::uint32_t>& unbound, BasicBlock* done,
-                        Each&& each) {
+                        Each&& each, bool fresh = true) {
     BasicBlock* here = b_.GetInsertBlock();
     BasicBlock* found = block("all.found");
     Goal goal = emitQuery(q, s, found, done);
     b_.SetInsertPoint(here);
-    b_.CreateStore(u32(0), trailCount(s));
-    if (callsRule(q)) resetSolver(s.program);
-    unbind(s, unbound);
+    if (fresh) {
+      b_.CreateStore(u32(0), trailCount(s));
+      if (callsRule(q)) resetSolver(s.program);
+      unbind(s, unbound);
+    }
     b_.CreateBr(goal.entry);
     b_.SetInsertPoint(found);
     each();
     b_.CreateBr(goal.retry);
   }
 
-  // .findall, .setof and .count: each solution of the query adds its
+  // .findall, .setof and .count: each solution of `searched` adds its
   // instance of the template (.count: nothing but the count) to a bag on
-  // the C stack, from which the runtime then binds the last argument
-  // (rt.h, aslc_bag). `step.args` are the template and the result.
-  void emitCollect(const StepModel& step, const Scope& s, Value* pcPtr) {
+  // the C stack, from which the runtime then binds the result (rt.h,
+  // aslc_bag); `args` are the template and the result. From the current
+  // block, a search of its own (`fresh`, a step) or within a query; gives
+  // whether the result was bound, or goes to `fault` when an instance does
+  // not fit (the runtime has stopped the agent).
+  Value* emitBag(const CompiledAction& action, const Query& searched, PatternRef args, const Scope& s, BasicBlock* fault,
+                 bool fresh) {
     constexpr std::uint32_t kBagCells = 32;  // ASLC_BAG_CELLS
-    // One bag serves every such step of the function (one step runs at a
-    // time): a bag each would make the frame large.
-    Value*& bag = bags_[fn_];
+    // One bag serves every such search of the function at the same depth
+    // (one runs at a time): a bag each would make the frame large. One
+    // inside the query of another has one of its own.
+    Value*& bag = bags_[{fn_, bagDepth_}];
     if (!bag) bag = entryAlloca(ArrayType::get(i32_, 2 + 2 * kBagCells), "bag");
     b_.CreateMemSet(bag, u8(0), 8, MaybeAlign(4));
-    bool counts = step.args.count == 1;
-    Value* instance = counts ? static_cast<Value*>(ConstantPointerNull::get(ptr_)) : patternPtr({step.args.offset, 1});
-    Value* result = patternPtr({step.args.offset + (counts ? 0 : m_.pool[step.args.offset].size), 1});
+    bool counts = args.count == 1;
+    Value* instance = counts ? static_cast<Value*>(ConstantPointerNull::get(ptr_)) : patternPtr({args.offset, 1});
+    Value* result = patternPtr({args.offset + (counts ? 0 : m_.pool[args.offset].size), 1});
     Function* add = declare("aslc_rt_bag_add", i32_, {ptr_, ptr_, ptr_, ptr_});
     BasicBlock* done = block("bag.done");
-    emitAllSolutions(*step.query, s, {}, done, [&] { failUnless(b_.CreateCall(add, {s.program, instance, s.vars, bag})); });
+    ++bagDepth_;
+    emitAllSolutions(searched, s, {}, done, [&] {
+      BasicBlock* added = block("bag.added");
+      b_.CreateCondBr(b_.CreateICmpNE(b_.CreateCall(add, {s.program, instance, s.vars, bag}), u32(0)), added, fault);
+      b_.SetInsertPoint(added);
+    }, fresh);
+    --bagDepth_;
     b_.SetInsertPoint(done);
-    b_.CreateStore(u32(0), trailCount(s));
-    Function* bind = declare(std::string(step.library->runtime), i32_, {ptr_, ptr_, ptr_, ptr_, ptr_});
-    failUnless(b_.CreateCall(bind, {s.program, result, bag, s.vars, s.trail}));
+    if (fresh) b_.CreateStore(u32(0), trailCount(s));
+    Function* bind = declare(std::string(action.runtime), i32_, {ptr_, ptr_, ptr_, ptr_, ptr_});
+    return b_.CreateCall(bind, {s.program, result, bag, s.vars, s.trail});
+  }
+
+  // The step of a .findall, .setof or .count.
+  void emitCollect(const StepModel& step, const Scope& s, Value* pcPtr) {
+    BasicBlock* fault = block("bag.fault");
+    Value* ok = emitBag(*step.library, *step.query, step.args, s, fault, true);
+    BasicBlock* bound = block("bag.bound");
+    b_.CreateCondBr(b_.CreateICmpNE(ok, u32(0)), bound, fault);
+    b_.SetInsertPoint(fault);
+    b_.CreateRet(u32(kFail));
+    b_.SetInsertPoint(bound);
     retOutcome(pcPtr, step.next, kContinue);
   }
 
-  // The function .count(Q) where its step runs: the solutions of Q,
-  // counted, as an int in the call's frame cell.
-  void emitCount(const StepModel::Count& count, const Scope& s) {
+  // The function .count(Q) where its step runs (`fresh`), or where a
+  // context's search reaches its formula: the solutions of Q, counted, as an
+  // int in the call's frame cell.
+  void emitCount(const Query::Count& count, const Scope& s, bool fresh) {
     Value* n = entryAlloca(i32_, "count");
     b_.CreateStore(u32(0), n);
     BasicBlock* done = block("count.done");
-    emitAllSolutions(*count.query, s, {}, done, [&] { b_.CreateStore(b_.CreateAdd(b_.CreateLoad(i32_, n), u32(1)), n); });
+    emitAllSolutions(*count.query, s, {}, done, [&] { b_.CreateStore(b_.CreateAdd(b_.CreateLoad(i32_, n), u32(1)), n); },
+                     fresh);
     b_.SetInsertPoint(done);
     Value* cell = cellAt(s, u32(count.cell));
     b_.CreateStore(ConstantStruct::get(cell_, {ConstantInt::get(i8_, kInt), ConstantInt::get(i8_, 0), u16(1), u32(0)}), cell);
@@ -1040,7 +1101,7 @@ class Emitter {
 
   // Whether a plan has a trigger for a change of this belief.
   bool reacts(const PredicateModel& pred) const {
-    auto has = [&](std::uint16_t t) { return t != kNone && m_.triggers[t].hasPlans; };
+    auto has = [&](std::uint16_t t) { return t != kNone && (m_.triggers[t].hasPlans || m_.triggers[t].waited); };
     return has(pred.addTrigger) || has(pred.removeTrigger);
   }
 
@@ -1182,11 +1243,13 @@ class Emitter {
 
   // rt.h's ASLC_PROGRAM_* facts.
   std::uint32_t programFlags() const {
-    constexpr std::uint32_t kEmptyPlans = 1u << 0, kFunctions = 1u << 1, kAtomic = 1u << 2, kRandom = 1u << 3;
+    constexpr std::uint32_t kEmptyPlans = 1u << 0, kFunctions = 1u << 1, kAtomic = 1u << 2, kRandom = 1u << 3,
+                            kEventWaits = 1u << 4;
     bool empty = std::any_of(m_.plans.begin(), m_.plans.end(), [](const PlanModel& p) { return p.steps.empty(); });
     bool calls = std::any_of(m_.pool.begin(), m_.pool.end(), [](const Cell& c) { return c.tag == kFunction; });
     bool atomic = std::any_of(m_.plans.begin(), m_.plans.end(), [](const PlanModel& p) { return p.atomic; });
-    return (empty ? kEmptyPlans : 0) | (calls ? kFunctions : 0) | (atomic ? kAtomic : 0) | (drawsRandom() ? kRandom : 0);
+    return (empty ? kEmptyPlans : 0) | (calls ? kFunctions : 0) | (atomic ? kAtomic : 0) | (drawsRandom() ? kRandom : 0) |
+           (m_.eventWaits ? kEventWaits : 0);
   }
 
   // The agent draws random numbers (.random, math.random) or seeds them.
@@ -1319,7 +1382,8 @@ class Emitter {
   GlobalVariable* pool_ = nullptr;
   GlobalVariable* program_ = nullptr;
   Value* sitePtr_ = nullptr;  // in run(): the frame's site field
-  std::map<Function*, Value*> bags_;  // emitCollect's bag, per function
+  std::map<std::pair<Function*, unsigned>, Value*> bags_;  // emitBag's bags, per function and depth
+  unsigned bagDepth_ = 0;  // how many searches of .findall, .setof, .count the code being emitted is in
   GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr,
                  *wakeTimes_ = nullptr;
   std::vector<GlobalVariable*> beliefStores_;

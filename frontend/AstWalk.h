@@ -8,8 +8,12 @@
 
 namespace aslc::ast {
 
+template <typename Fn>
+void forEachVariable(const Body& body, Fn&& fn);
+
 // Calls `fn(name, range)` for every named variable in `term`, left to right
-// (`_` is skipped). Plan and body terms are skipped: the profile rejects them.
+// (`_` is skipped). Of plan and body terms, which the profile rejects but
+// as the event of a `.wait`, the trigger and the formulas.
 template <typename Fn>
 void forEachVariable(const Term& term, Fn&& fn) {
   if (const auto* v = term.as<Variable>()) {
@@ -26,11 +30,14 @@ void forEachVariable(const Term& term, Fn&& fn) {
     forEachVariable(*b->rhs, fn);
   } else if (const auto* u = term.as<Unary>()) {
     forEachVariable(*u->operand, fn);
+  } else if (const auto* plan = term.as<PlanTerm>()) {
+    if (plan->plan.trigger.literal) forEachVariable(*plan->plan.trigger.literal, fn);
+    if (plan->plan.context) forEachVariable(*plan->plan.context, fn);
+    if (plan->plan.body) forEachVariable(*plan->plan.body, fn);
+  } else if (const auto* body = term.as<BodyTerm>()) {
+    forEachVariable(body->body, fn);
   }
 }
-
-template <typename Fn>
-void forEachVariable(const Body& body, Fn&& fn);
 
 template <typename Fn>
 void forEachVariable(const Formula& f, Fn&& fn) {

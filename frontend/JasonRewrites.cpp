@@ -106,6 +106,46 @@ void lowerLog(Formula& f, Literal& l) {
   l.args.erase(l.args.begin());
 }
 
+// Every goal event is the agent's own (it receives no messages), and
+// Jason annotates it `source(self)`; a -!g event keeps the failed goal's
+// annotations. A goal trigger's annotations are matched as a subset of
+// those: where each is `source(X)`, that is the relation
+// `source(X) = source(self)` before the plan's context (the trigger
+// unifies first). Other annotations stay for the profile check.
+void sourceOfGoals(Plan& p) {
+  auto* trigger = p.trigger.literal->as<Literal>();
+  if (p.trigger.type == TriggerType::Belief || !trigger || !trigger->hasAnnotations || trigger->annotationsTail) return;
+  auto isSource = [](const TermPtr& a) {
+    const auto* l = a->as<Literal>();
+    return l && l->functorKind == FunctorKind::Atom && l->functor == "source" && l->arity() == 1 && !l->hasAnnotations &&
+           !l->strongNegation && !l->nameSpace;
+  };
+  if (!std::all_of(trigger->annotations.begin(), trigger->annotations.end(), isSource)) return;
+  TermPtr test;
+  for (TermPtr& annotation : trigger->annotations) {
+    SourceRange at = annotation->range;
+    auto self = std::make_unique<Literal>(at);
+    self->functor = "self";
+    self->functorRange = at;
+    auto source = std::make_unique<Literal>(at);
+    source->functor = "source";
+    source->functorRange = at;
+    source->args.push_back(std::move(self));
+    auto relation = std::make_unique<Binary>(at, BinaryOp::Unify, std::move(annotation), std::move(source));
+    relation->opRange = at;
+    test = test ? std::make_unique<Binary>(at, BinaryOp::And, std::move(test), std::move(relation)) : std::move(relation);
+  }
+  trigger->annotations.clear();
+  trigger->hasAnnotations = false;
+  if (!test) return;  // `+!g[]`: no annotation to match
+  if (p.context) {
+    SourceRange whole = test->range.to(p.context->range);
+    p.context = std::make_unique<Binary>(whole, BinaryOp::And, std::move(test), std::move(p.context));
+  } else {
+    p.context = std::move(test);
+  }
+}
+
 void rewriteInBody(Body& body, std::string_view name) {
   for (Formula& f : body.formulas) {
     if (f.kind == FormulaKind::Action && f.term) {
@@ -135,6 +175,7 @@ void rewriteInBody(Body& body, std::string_view name) {
 
 void rewriteSimpleActions(Agent& agent, std::string_view name) {
   for (Plan& p : agent.plans) {
+    sourceOfGoals(p);
     if (p.context) rewriteInQuery(p.context, name);
     if (p.body) rewriteInBody(*p.body, name);
   }

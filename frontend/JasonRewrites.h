@@ -25,6 +25,9 @@ void applyJasonRewrites(ast::Agent& agent);
 //   nothing and always holds (`true == true`), so that the intention still
 //   takes its step there. A `.log` whose level is no atom is left for the
 //   profile check to report.
+// And a goal trigger's `source(X)` annotations (`+!g[source(A)]`), which
+// match Jason's `source(self)` of every goal event, become the relations
+// `source(X) = source(self)` before the plan's context.
 void rewriteSimpleActions(ast::Agent& agent, std::string_view agentName);
 
 }  // namespace aslc

@@ -22,10 +22,15 @@ constexpr std::string_view kKnownDirectives[] = {"include", "begin", "end", "reg
 constexpr std::string_view kGoalPatterns[] = {"dg", "bdg", "ebdg", "bc", "smc", "rc", "omc", "mg", "sga"};
 
 // Where a term occurs decides what it may contain: a formula of a body, a
-// context (or condition, or rule body), a predicate's place (a belief, a
-// goal, a trigger), or inside another term (an argument, an annotation, a
-// list element, an operand of a relation).
-enum class Place { Body, Context, Belief, Term };
+// context (or condition, or the query of .findall), a rule body, a
+// predicate's place (a belief, a goal, a trigger), or inside another term
+// (an argument, an annotation, a list element, an operand of a relation).
+// Contexts are compiled code, rule bodies are proved by the runtime's
+// solver: a few goals are compiled in the first only.
+enum class Place { Body, Context, Rule, Belief, Term };
+
+// Both kinds of search.
+bool searched(Place place) { return place == Place::Context || place == Place::Rule; }
 
 class Checker {
  public:
@@ -42,7 +47,7 @@ class Checker {
   void visit(const Belief& b) { term(*b.literal, Place::Belief); }
   void visit(const Rule& r) {
     term(*r.head, Place::Belief);
-    term(*r.body, Place::Context);
+    term(*r.body, Place::Rule);
   }
   void visit(const InitialGoal& g) { goal(*g.literal, "an initial goal"); }
   void visit(const Plan& p) { plan(p); }
@@ -247,8 +252,13 @@ class Checker {
           unsupported(b->opRange, "'=..' (univ)", "terms cannot be taken apart at run time yet");
           return;
         }
+        // A context evaluates the functions of its relations where its
+        // search reaches them.
+        bool relation = relation_;
+        if (isRelation(b->op) && place == Place::Context) relation_ = true;
         term(*b->lhs, isRelation(b->op) ? Place::Term : place);
         term(*b->rhs, isRelation(b->op) ? Place::Term : place);
+        relation_ = relation;
         return;
       }
       case TermKind::Unary: term(*t.as<Unary>()->operand, place); return;
@@ -293,10 +303,11 @@ class Checker {
         } else if (f->status != LibraryStatus::Compiled) {
           diags_.report(DiagId::UnsupportedFunction, l.functorRange,
                         {l.functor + "/" + std::to_string(l.arity()), std::string(reasonFor(*f))});
-        } else if (l.functor == ".count" && !inBody_) {
-          // Searched where its formula runs, a step of a plan body.
+        } else if (l.functor == ".count" && !inBody_ && !relation_) {
+          // Searched where its formula runs, a step of a plan body, or where
+          // a context's search reaches its relation.
           diags_.report(DiagId::UnsupportedFunction, l.functorRange,
-                        {l.functor + "/1", "outside plan bodies (a context, a rule) the query it counts is not compiled yet"});
+                        {l.functor + "/1", "in a rule, or in a context outside a relation, the query it counts is not compiled yet"});
         } else {
           listArgument(l);
         }
@@ -305,26 +316,37 @@ class Checker {
         // The actions on lists and terms are goals there as in Jason, and
         // so are .print and .println (which print when the search reaches
         // them); .fail and .stopMAS would act.
-        if (place == Place::Context && !findCompiledAction(l.functor) && !isPrint(l.functor)) {
+        if (searched(place) && !findCompiledAction(l.functor) && !isPrint(l.functor)) {
           unsupported(l.range, "internal action '" + l.functor + "' in a context or rule",
                       "contexts are evaluated while a plan is chosen and must not act");
           return;
         }
-        if (const CompiledAction* a = findCompiledAction(l.functor); a && a->suspends && place == Place::Context) {
+        if (const CompiledAction* a = findCompiledAction(l.functor); a && a->suspends && searched(place)) {
           unsupported(l.range, "internal action '" + l.functor + "' in a context or rule",
                       "it suspends an intention, which Jason does not allow there");
           return;
         }
-        if (const CompiledAction* a = findCompiledAction(l.functor); a && a->query >= 0 && place == Place::Context) {
-          unsupported(l.range, "internal action '" + l.functor + "' in a context or rule",
-                      "the query it searches is compiled in plan bodies; in contexts and rules it is " + std::string(kNotYet));
+        if (const CompiledAction* a = findCompiledAction(l.functor); a && a->query >= 0) {
+          if (place == Place::Rule) {
+            unsupported(l.range, "internal action '" + l.functor + "' in a rule",
+                        "the query it searches is compiled in plan bodies and contexts; in rules it is " + std::string(kNotYet));
+            return;
+          }
+          // The query is a search of its own, whichever place the action is in.
+          std::size_t q = argumentAt(a->query, l.args.size());
+          for (std::size_t k = 0; k < l.args.size(); ++k) term(*l.args[k], k == q ? Place::Context : Place::Term);
           return;
         }
-      } else if (place == Place::Body || place == Place::Context) {
+      } else if (place == Place::Body || searched(place)) {
         unsupported(l.functorRange, "the user-defined internal action '" + l.functor + "'",
                     "internal actions are Java classes in Jason; declare an action in an interface file instead");
         return;
       }
+    }
+    if (auto waited = waitedTrigger(l)) {  // its event, checked by compiledArity
+      term(*waited->literal, Place::Belief);
+      for (std::size_t k = 1; k < l.args.size(); ++k) term(*l.args[k], Place::Term);
+      return;
     }
     for (const TermPtr& a : l.args) term(*a, Place::Term);
     for (const TermPtr& a : l.annotations) term(*a, Place::Term);
@@ -411,9 +433,35 @@ class Checker {
                   "not implemented yet (the form with " + range(a->minArgs, a->maxArgs) + " is compiled)");
       return false;
     }
-    if (a->suspends && !numeric(*l.args[0])) {
-      unsupported(l.args[0]->range, "'" + l.functor + "' for an event or a formula",
-                  "not implemented yet; '" + l.functor + "(ms)', a number of milliseconds, is compiled");
+    if (a->suspends) return waitable(l);
+    return true;
+  }
+
+  // `.wait(ms)`, or `.wait({+b(X)})` for a change of a belief (or a goal
+  // posted, `{+!g(X)}`), with a timeout and the time it took as Jason's
+  // second and third arguments.
+  bool waitable(const Literal& l) {
+    constexpr std::string_view kCompiled =
+        "not implemented yet; '.wait(ms)', and '.wait({+b(X)}, ...)' for a belief's change or a goal's, are compiled";
+    if (numeric(*l.args[0])) {
+      if (l.arity() == 1) return true;
+      unsupported(l.range, "'.wait(ms)' with more arguments", kNotYet);
+      return false;
+    }
+    auto t = waitedTrigger(l);
+    if (!t) {
+      unsupported(l.args[0]->range, "'.wait' for a formula", kCompiled);
+      return false;
+    }
+    const auto* literal = t->literal->as<Literal>();
+    bool belief = t->type == TriggerType::Belief && t->op != TriggerOp::GoalState;
+    bool goal = t->type == TriggerType::Achieve && t->op == TriggerOp::Add;
+    if (!(belief || goal) || !literal || literal->functorKind == FunctorKind::Variable) {
+      unsupported(l.args[0]->range, "'.wait' for " + quote(l.args[0]->range), kCompiled);
+      return false;
+    }
+    if (literal->hasAnnotations || literal->nameSpace) {
+      unsupported(l.args[0]->range, "'.wait' for an annotated or namespaced belief " + quote(l.args[0]->range), kNotYet);
       return false;
     }
     return true;
@@ -431,6 +479,7 @@ class Checker {
   const SourceManager& sources_;
   DiagnosticEngine& diags_;
   bool inBody_ = false;  // in a plan body (its formulas and conditions)
+  bool relation_ = false;  // in a relation of a context
 };
 
 }  // namespace

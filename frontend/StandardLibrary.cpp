@@ -237,6 +237,27 @@ const LibraryEntry* calledFunction(const ast::Term& t) {
   return findFunction(l->functor, l->arity());
 }
 
+std::optional<WaitedEvent> waitedTrigger(const ast::Literal& call) {
+  using namespace ast;
+  if (call.functor != ".wait" || call.args.empty()) return std::nullopt;
+  if (const auto* term = call.args[0]->as<PlanTerm>()) {
+    const Plan& plan = term->plan;
+    bool onlyTrigger = !plan.label && !plan.context && (!plan.body || plan.body->formulas.empty());
+    if (!onlyTrigger) return std::nullopt;
+    return WaitedEvent{plan.trigger.op, plan.trigger.type, plan.trigger.literal.get()};
+  }
+  const auto* body = call.args[0]->as<BodyTerm>();
+  if (!body || body->body.formulas.size() != 1) return std::nullopt;
+  const Formula& f = body->body.formulas.front();
+  if (!f.term) return std::nullopt;
+  switch (f.kind) {
+    case FormulaKind::AddBelief: return WaitedEvent{TriggerOp::Add, TriggerType::Belief, f.term.get()};
+    case FormulaKind::RemoveBelief: return WaitedEvent{TriggerOp::Remove, TriggerType::Belief, f.term.get()};
+    case FormulaKind::Achieve: return WaitedEvent{TriggerOp::Add, TriggerType::Achieve, f.term.get()};
+    default: return std::nullopt;
+  }
+}
+
 std::span<const LibraryEntry> standardLibrary() { return kEntries; }
 
 const LibraryEntry* findInternalAction(std::string_view name) {
@@ -315,7 +336,7 @@ constexpr CompiledAction kCompiled[] = {
     {".union", 3, 3, 3, 3, "aslc_rt_ia_union", kJoined},
     // The intention waits (an outcome, runtime/src/clock.c): a number of
     // milliseconds; an event or a formula is not compiled yet.
-    {".wait", 1, 3, 1, 1, "aslc_rt_ia_wait", {}, false, -1, -1, -1, false, true},
+    {".wait", 1, 3, 1, 3, "aslc_rt_ia_wait", {}, false, -1, -1, -1, false, true},
 };
 
 }  // namespace

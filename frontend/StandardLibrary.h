@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -12,6 +13,9 @@ namespace aslc {
 
 namespace ast {
 struct Term;
+struct Literal;
+enum class TriggerOp : std::uint8_t;
+enum class TriggerType : std::uint8_t;
 }
 
 enum class LibraryKind : std::uint8_t { InternalAction, Function };
@@ -67,6 +71,17 @@ const CompiledFunction* compiledFunction(std::string_view name, std::size_t arit
 // functor with a dot, the name and arity of a registered function: Jason's
 // parser, function()), else null. Its status says whether it is compiled.
 const LibraryEntry* calledFunction(const ast::Term& t);
+
+// The event a `.wait({+b(X)}, ...)` waits for: the trigger of its first
+// argument, a plan term with nothing else (`{+b(X)}`) or a one-formula body
+// term (Jason's Trigger.tryToGetTrigger reads `{+b(X)}` either way); none
+// for a time, a formula or another term.
+struct WaitedEvent {
+  ast::TriggerOp op;
+  ast::TriggerType type;
+  const ast::Term* literal;
+};
+std::optional<WaitedEvent> waitedTrigger(const ast::Literal& call);
 
 // Every entry, internal actions first, each list in alphabetical order.
 std::span<const LibraryEntry> standardLibrary();

@@ -81,11 +81,14 @@ static void remove_at(const aslc_program *p, const aslc_predicate *d, uint32_t i
 }
 
 /* Posts the event of a belief change: internal (the intention waits) when a
- * plan body made it, external otherwise and only if a plan is relevant. */
+ * plan body made it, external otherwise and only if a plan is relevant. A
+ * .wait for it sees it either way. */
 static bool post_change(const aslc_program *p, const aslc_predicate *d, uint32_t trigger, const aslc_cell *args,
                         uint32_t owner) {
-  /* No trigger: nothing reacts, and no plan body makes this change. */
-  if (trigger == ASLC_NONE || (owner == ASLC_NONE && !p->triggers[trigger].has_plans)) return true;
+  /* No trigger: nothing reacts, nothing waits for it, and no plan body makes this change. */
+  if (trigger == ASLC_NONE) return true;
+  aslc_rt_notice(p, trigger, args);
+  if (owner == ASLC_NONE && !p->triggers[trigger].has_plans) return true;
   if (d->cells > p->event_cells) {
     aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
     return false;
@@ -275,7 +278,9 @@ void aslc_rt_percept_flip(const aslc_program *p, uint32_t predicate, uint32_t pr
   else p->state->beliefs_held--;
   if (!reacts) return;
   uint32_t trigger = present ? d->add_trigger : d->remove_trigger;
-  if (trigger != ASLC_NONE && p->triggers[trigger].has_plans) aslc_rt_reserve_event(p, trigger, ASLC_NONE, ASLC_NONE, false);
+  if (trigger == ASLC_NONE) return;
+  aslc_rt_notice(p, trigger, 0);
+  if (p->triggers[trigger].has_plans) aslc_rt_reserve_event(p, trigger, ASLC_NONE, ASLC_NONE, false);
 }
 
 void aslc_rt_add_initial_beliefs(const aslc_program *p) {

@@ -54,6 +54,22 @@ uint32_t aslc_rt_ia_wait(const aslc_program *p, const aslc_cell *args, uint32_t 
   return aslc_rt_wait_until(p, intention, wake);
 }
 
+uint32_t aslc_rt_ia_wait_event(const aslc_program *p, uint32_t trigger, const aslc_cell *args, uint32_t count,
+                               aslc_cell *vars, uint32_t intention) {
+  uint64_t timeout = UINT64_MAX;
+  if (count > 1) {
+    aslc_cell ms;
+    if (!value_at(p, args, 1, vars, &ms)) return p->state->status == ASLC_FAULT ? ASLC_STOP : ASLC_FAIL;
+    if (!aslc_rt_is_number(&ms)) {
+      aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED);
+      return ASLC_STOP;
+    }
+    int32_t wait = whole_of(&ms);
+    if (wait >= 0) timeout = aslc_hook_clock() + (uint64_t)wait * 1000u;
+  }
+  return aslc_rt_wait_event(p, intention, trigger, args, timeout, count > 2);
+}
+
 static uint64_t milliseconds(void) { return aslc_hook_clock() / 1000u; }
 
 /* .time(H, M, S) and .time(H, M, S, MS): the time of day, UTC. */

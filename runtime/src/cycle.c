@@ -63,6 +63,7 @@ static uint32_t post(const aslc_program *p, uint32_t trigger, const aslc_cell *a
   aslc_event *e = aslc_rt_reserve_event(p, trigger, owner, drop_to, tail);
   if (!e) return ASLC_STOP;
   if (n > 0) __builtin_memcpy(e->args, built, (uint32_t)n * sizeof(aslc_cell));
+  aslc_rt_notice(p, trigger, e->args);
   return owner == ASLC_NONE ? ASLC_CONTINUE : ASLC_SUSPEND;
 }
 
@@ -168,28 +169,96 @@ static void continue_with(const aslc_program *p, uint32_t index) {
 
 /* ------------------------------------------------------------- .wait */
 
+/* An intention slot's wait (rt.h, wake_times): its wake time, two words,
+ * low first; in a program that waits for events, then the pool index of
+ * the literal the event must unify with, the event's trigger (with
+ * WAIT_ELAPSED: the .wait has a third argument) and the time it started. */
+enum { WAIT_WORDS = 2, EVENT_WAIT_WORDS = 6, WAIT_ELAPSED = 1u << 16 };
+static uint32_t *wait_of(const aslc_program *p, uint32_t index) {
+  return p->wake_times + index * (p->flags & ASLC_PROGRAM_EVENT_WAITS ? EVENT_WAIT_WORDS : WAIT_WORDS);
+}
+
 static uint64_t wake_time(const aslc_program *p, uint32_t index) {
-  return (uint64_t)p->wake_times[2 * index + 1] << 32 | p->wake_times[2 * index];
+  const uint32_t *w = wait_of(p, index);
+  return (uint64_t)w[1] << 32 | w[0];
 }
 
 uint32_t aslc_rt_wait_until(const aslc_program *p, uint32_t intention, uint64_t wake) {
-  p->wake_times[2 * intention] = (uint32_t)wake;
-  p->wake_times[2 * intention + 1] = (uint32_t)(wake >> 32);
-  intention_at(p, intention)->waiting = 1;
+  uint32_t *w = wait_of(p, intention);
+  w[0] = (uint32_t)wake;
+  w[1] = (uint32_t)(wake >> 32);
+  intention_at(p, intention)->waiting = ASLC_WAIT_TIME;
   return ASLC_SUSPEND;
 }
 
+uint32_t aslc_rt_wait_event(const aslc_program *p, uint32_t intention, uint32_t trigger, const aslc_cell *literal,
+                            uint64_t timeout, uint32_t elapsed) {
+  aslc_rt_wait_until(p, intention, timeout);
+  uint32_t *w = wait_of(p, intention);
+  uint64_t now = aslc_hook_clock();
+  w[2] = (uint32_t)(literal - p->pool);
+  w[3] = trigger | (elapsed ? WAIT_ELAPSED : 0u);
+  w[4] = (uint32_t)now;
+  w[5] = (uint32_t)(now >> 32);
+  intention_at(p, intention)->waiting = ASLC_WAIT_EVENT;
+  return ASLC_SUSPEND;
+}
+
+/* .wait(E, T, Elapsed) has ended: Elapsed, the third pattern after the
+ * literal, is unified with the milliseconds it took. */
+static void bind_elapsed(const aslc_program *p, uint32_t index) {
+  const uint32_t *w = wait_of(p, index);
+  uint64_t start = (uint64_t)w[5] << 32 | w[4];
+  uint64_t ms = (aslc_hook_clock() - start) / 1000u;
+  aslc_cell took = {ASLC_INT, 0, 1, (uint32_t)(ms > INT32_MAX ? INT32_MAX : ms)};
+  aslc_intention *i = intention_at(p, index);
+  aslc_trail trail;
+  trail.count = 0;
+  aslc_rt_unify_args(p, aslc_rt_skip(p->pool + w[2], 2), 1, &took, frame_at(p, i, i->depth - 1u)->vars, &trail);
+}
+
+void aslc_rt_notice(const aslc_program *p, uint32_t trigger, const aslc_cell *args) {
+  if (!(p->flags & ASLC_PROGRAM_EVENT_WAITS)) return;
+  for (uint32_t k = 0; k < p->intention_capacity; ++k) {
+    ASLC_LOOP_BOUND(ASLC_BOUND_INTENTIONS);
+    aslc_intention *i = intention_at(p, k);
+    const uint32_t *w = wait_of(p, k);
+    if (i->waiting != ASLC_WAIT_EVENT || (w[3] & 0xFFFFu) != trigger) continue;
+    const aslc_cell *literal = p->pool + w[2];
+    if (literal->arity > 0) {
+      /* Jason unifies the waited trigger with the event in the plan's
+       * unifier: the bindings stay for the formulas after the .wait. */
+      aslc_cell *vars = frame_at(p, i, i->depth - 1u)->vars;
+      aslc_trail trail;
+      trail.count = 0;
+      if (!aslc_rt_unify_args(p, literal + 1, literal->arity, args, vars, &trail)) {
+        aslc_rt_undo(vars, &trail, 0);
+        continue;
+      }
+    }
+    i->waiting = ASLC_WAIT_WOKEN;
+  }
+}
+
+static void fail(const aslc_program *p, uint32_t index);
+
 /* Waits that have ended put their intentions back, at the start of a cycle
- * as in Jason (the timer's runAtBeginOfNextCycle); a finished plan is
- * popped then, as after any formula. */
+ * as in Jason (the timer's runAtBeginOfNextCycle, also after the event it
+ * waited for); a finished plan is popped then, as after any formula. A
+ * wait for an event that did not come in time fails (Jason's
+ * wait_timeout), but for one with a third argument, which goes on. */
 static void wake_up(const aslc_program *p) {
   uint64_t now = aslc_hook_clock();
   for (uint32_t k = 0; k < p->intention_capacity; ++k) {
     ASLC_LOOP_BOUND(ASLC_BOUND_INTENTIONS);
     aslc_intention *i = intention_at(p, k);
-    if (!i->waiting || wake_time(p, k) > now) continue;
-    i->waiting = 0;
-    continue_with(p, k);
+    uint16_t waiting = i->waiting;
+    if (waiting == ASLC_WAIT_NONE || (waiting != ASLC_WAIT_WOKEN && wake_time(p, k) > now)) continue;
+    i->waiting = ASLC_WAIT_NONE;
+    bool elapsed = waiting != ASLC_WAIT_TIME && (wait_of(p, k)[3] & WAIT_ELAPSED);
+    if (elapsed) bind_elapsed(p, k);
+    if (waiting == ASLC_WAIT_EVENT && !elapsed) fail(p, k);
+    else continue_with(p, k);
   }
 }
 
@@ -201,9 +270,11 @@ static void sleep_if_waiting(const aslc_program *p) {
   uint64_t earliest = UINT64_MAX;
   for (uint32_t k = 0; k < p->intention_capacity; ++k) {
     ASLC_LOOP_BOUND(ASLC_BOUND_INTENTIONS);
-    if (intention_at(p, k)->waiting && wake_time(p, k) < earliest) earliest = wake_time(p, k);
+    uint16_t waiting = intention_at(p, k)->waiting;
+    if (waiting == ASLC_WAIT_WOKEN) return; /* its event came: it goes on in the next cycle */
+    if (waiting != ASLC_WAIT_NONE && wake_time(p, k) < earliest) earliest = wake_time(p, k);
   }
-  aslc_hook_sleep(earliest);
+  aslc_hook_sleep(earliest); /* UINT64_MAX: the waits end by events or never */
 }
 
 /* A formula failed: the nearest goal with a -!g plan handles it on top of

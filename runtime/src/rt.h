@@ -90,9 +90,16 @@ typedef struct aslc_frame {
 
 typedef struct aslc_intention {
   uint16_t depth;   /* 0: a free slot */
-  uint16_t waiting; /* 1: suspended by .wait until its wake time (aslc_program's wake_times) */
+  uint16_t waiting; /* aslc_waiting: whether it is suspended by .wait, and for what */
   /* `stack_capacity` frames of `frame_stride` bytes follow */
 } aslc_intention;
+
+enum aslc_waiting {
+  ASLC_WAIT_NONE,
+  ASLC_WAIT_TIME,  /* until its wake time (aslc_program's wake_times) */
+  ASLC_WAIT_EVENT, /* for an event (.wait({+b(X)})), at most until its wake time */
+  ASLC_WAIT_WOKEN  /* its event came: it goes on at the start of the next cycle */
+};
 
 typedef struct aslc_event {
   uint16_t trigger;
@@ -270,8 +277,10 @@ struct aslc_program {
    * cannot reach folds away, and the latency bound leaves it out. */
   uint32_t flags;
   /* A program that calls .wait: per intention slot, the clock's time
-   * (aslc_hook_clock) its wait ends at, two 32-bit words, low first; else
-   * null, and no code reads the clock for waits. */
+   * (aslc_hook_clock) its wait ends at, two 32-bit words, low first; with
+   * ASLC_PROGRAM_EVENT_WAITS two more: the pool index of the literal an
+   * event must unify with, and its trigger. Else null, and no code reads
+   * the clock for waits. */
   uint32_t *wake_times;
 };
 
@@ -279,7 +288,8 @@ enum aslc_program_flags {
   ASLC_PROGRAM_EMPTY_PLANS = 1u << 0, /* some plan has no formula */
   ASLC_PROGRAM_FUNCTIONS = 1u << 1,   /* some pattern calls a function (aslc_agent_function) */
   ASLC_PROGRAM_ATOMIC = 1u << 2,      /* some plan is atomic (ASLC_PLAN_ATOMIC) */
-  ASLC_PROGRAM_RANDOM = 1u << 3       /* it draws random numbers: its generator is seeded at init */
+  ASLC_PROGRAM_RANDOM = 1u << 3,      /* it draws random numbers: its generator is seeded at init */
+  ASLC_PROGRAM_EVENT_WAITS = 1u << 4  /* some .wait waits for an event (wake_times) */
 };
 
 /* Java's Math.pow for 32-bit values, computed in doubles and rounded once
@@ -306,10 +316,25 @@ void aslc_rt_fault(const aslc_program *p, aslc_fault fault);
  * `wake`; the cycle that starts after that wakes it (cycle.c). Returns
  * ASLC_SUSPEND. */
 uint32_t aslc_rt_wait_until(const aslc_program *p, uint32_t intention, uint64_t wake);
+/* The intention waits for an event of `trigger` whose arguments unify
+ * with those of `literal` (a pool term, over its top frame's variables),
+ * or until the clock reaches `timeout`, when it fails; with `elapsed`
+ * it goes on then, and the pattern after the timeout's, after `literal`,
+ * is unified with the milliseconds waited, either way. ASLC_SUSPEND. */
+uint32_t aslc_rt_wait_event(const aslc_program *p, uint32_t intention, uint32_t trigger, const aslc_cell *literal,
+                            uint64_t timeout, uint32_t elapsed);
+/* An event of `trigger` with arguments `args` happened (whether or not a
+ * plan is relevant to it): the intentions that wait for it wake at the next
+ * cycle, bound by it. */
+void aslc_rt_notice(const aslc_program *p, uint32_t trigger, const aslc_cell *args);
 /* Time and chance (clock.c). Seeds the generator: the same seed, the same numbers. */
 void aslc_rt_seed(const aslc_program *p, uint32_t seed);
 /* .wait(ms): an aslc_outcome (the intention is generated code's). */
 uint32_t aslc_rt_ia_wait(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars, uint32_t intention);
+/* .wait({+b(X)}), .wait({+b(X)}, ms) and .wait({+b(X)}, ms, Elapsed):
+ * `args` are the literal, then the timeout and the elapsed time, if any. */
+uint32_t aslc_rt_ia_wait_event(const aslc_program *p, uint32_t trigger, const aslc_cell *args, uint32_t count,
+                               aslc_cell *vars, uint32_t intention);
 
 /* What generated code calls. Flags and results are uint32_t, never bool,
  * so that IR-level calls need no extension attributes. */

@@ -208,16 +208,27 @@ TEST(ProfileCheck, UnknownDirective) {
   EXPECT_EQ(p->consumer[1].message, "unknown directive 'frobnicate'");
 }
 
-// .wait is compiled for a time (a number, a variable, an expression); for
-// an event or a formula it is an error at its argument.
-TEST(ProfileCheck, WaitsForATimeOnly) {
-  auto p = check("+!g <- .wait(100); .wait(T); .wait(T * 2 + 1); .wait(done).\n");
-  ASSERT_EQ(p->consumer.size(), 1u) << test::dump(p->consumer);
-  EXPECT_EQ(p->consumer[0].id, DiagId::UnsupportedConstruct);
+// .wait is compiled for a time (a number, a variable, an expression) and
+// for a belief's change or a goal posted, as a plan term or a body term
+// (Jason reads `{+b}` either way), with a timeout and the time it took; for
+// a formula, a goal's failure or an annotated belief it is an error at its
+// argument.
+TEST(ProfileCheck, WaitsForATimeOrABeliefChange) {
+  auto p = check("+!g <- .wait(100); .wait(T); .wait(T * 2 + 1); .wait({+b(X)}); .wait({-b}, 10); .wait({+c(1)}, 5, E);\n"
+                 "  .wait({+!g(1)}); .wait(done); .wait({-!g}); .wait({+b[source(s)]}); .wait(1, 2).\n");
+  ASSERT_EQ(p->consumer.size(), 4u) << test::dump(p->consumer);
   EXPECT_EQ(p->consumer[0].message,
-            "'.wait' for an event or a formula is not supported by the embedded profile: "
-            "not implemented yet; '.wait(ms)', a number of milliseconds, is compiled");
-  EXPECT_EQ(p->span(p->consumer[0].range), "1:54-1:58");
+            "'.wait' for a formula is not supported by the embedded profile: "
+            "not implemented yet; '.wait(ms)', and '.wait({+b(X)}, ...)' for a belief's change or a goal's, are compiled");
+  EXPECT_EQ(p->span(p->consumer[0].range), "2:26-2:30");
+  EXPECT_EQ(p->consumer[1].message,
+            "'.wait' for '{-!g}' is not supported by the embedded profile: "
+            "not implemented yet; '.wait(ms)', and '.wait({+b(X)}, ...)' for a belief's change or a goal's, are compiled");
+  EXPECT_EQ(p->consumer[2].message,
+            "'.wait' for an annotated or namespaced belief '{+b[source(s)]}' is not supported by the embedded profile: "
+            "not implemented yet");
+  EXPECT_EQ(p->consumer[3].message, "'.wait(ms)' with more arguments is not supported by the embedded profile: not implemented yet");
+  EXPECT_EQ(p->consumer.ids(), std::vector<DiagId>(4, DiagId::UnsupportedConstruct));
 }
 
 // Unsupported internal actions are found inside nested bodies and arguments.

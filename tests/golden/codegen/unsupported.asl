@@ -17,10 +17,10 @@ seen(Y) :- Y > 2.
 pos(p(1, 2)).
 +!loop <- for (pos(P)) { .print(P) }.
 // expected-warning@-1:1 {{this plan can never run: nothing posts '+!loop/0'}}
-// Annotations belong to beliefs, and what a belief can hold is counted
+// Annotations belong to beliefs (and source(self) to goals), and what a belief can hold is counted
 // from the program's text.
 !tell[urgent].
 // expected-error@-1:2 {{an initial goal with annotations is not compiled yet: only beliefs carry annotations}}
-+!tell[source(S)] <- +heard(1)[from(S)].
++!tell[urgent(S)] <- +heard(1)[from(S)].
 // expected-error@-1:1 {{an annotated goal trigger is not compiled yet: only beliefs carry annotations}}
 // expected-error@-2:23 {{an annotation with variables in a belief change is not compiled yet: the annotations a belief can hold are counted from the program's text}}

@@ -62,15 +62,15 @@ count(0).
 // expected-error@-1:9 {{unknown directive 'begin frob'}}
 { end }
 +!lib <- .wait(done); .log(info, x); .map.put(M, k, v); .df_register(s).
-// expected-error@-1:16 {{'.wait' for an event or a formula is not supported by the embedded profile: not implemented yet; '.wait(ms)', a number of milliseconds, is compiled}}
+// expected-error@-1:16 {{'.wait' for a formula is not supported by the embedded profile: not implemented yet; '.wait(ms)', and '.wait({+b(X)}, ...)' for a belief's change or a goal's, are compiled}}
 // expected-error@-2:38 {{internal action '.map.put' is not supported by the embedded profile: not implemented yet}}
 // expected-error@-3:57 {{internal action '.df_register' is not supported by the embedded profile: one agent runs per program}}
 +!files <- .list_files(".", L).
 // expected-error@-1:12 {{internal action '.list_files' is not supported by the embedded profile: it needs a file system or a logger}}
-+!fn2 : count(N) & N < .count(count(_)) & math.sum([N * 2, 1]) > math.max([1, -N]) <- true.
-// expected-error@-1:24 {{arithmetic function '.count/1' is not supported by the embedded profile: outside plan bodies (a context, a rule) the query it counts is not compiled yet}}
-// expected-error@-2:53 {{an expression in the list given to 'math.sum' is not supported by the embedded profile: its elements are not evaluated one by one yet}}
-// expected-error@-3:79 {{an expression in the list given to 'math.max' is not supported}}
++!fn2 : count(N) & count(.count(count(_))) & math.sum([N * 2, 1]) > math.max([1, -N]) <- true.
+// expected-error@-1:26 {{arithmetic function '.count/1' is not supported by the embedded profile: in a rule, or in a context outside a relation, the query it counts is not compiled yet}}
+// expected-error@-2:56 {{an expression in the list given to 'math.sum' is not supported by the embedded profile: its elements are not evaluated one by one yet}}
+// expected-error@-3:82 {{an expression in the list given to 'math.max' is not supported}}
 +!fn3 <- X = ~math.abs(-1); .print(X, math.sqrt(4)[exact]).
 // expected-error@-1:14 {{a negated or annotated function call '~math.abs(-1)' is not supported by the embedded profile: Jason rejects it}}
 // expected-error@-2:39 {{a negated or annotated function call 'math.sqrt(4)[exact]' is not supported}}
