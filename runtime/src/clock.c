@@ -36,38 +36,37 @@ static bool bind_int(const aslc_program *p, const aslc_cell *args, uint32_t k, i
 
 /* ------------------------------------------------------------- the clock */
 
-/* .wait(ms): the intention waits until the clock has advanced by ms (Java's
- * (long) of the number); a negative time never ends, as in Jason, whose
- * timer is then never set. */
-uint32_t aslc_rt_ia_wait(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
-                         uint32_t intention) {
-  (void)count;
+/* The clock's time `.wait`'s argument k ends at, in `wake`: after that many
+ * ms (Java's (long) of the number); UINT64_MAX for a negative time, which
+ * never ends, as in Jason, whose timer is then never set. An aslc_outcome: CONTINUE, or FAIL for an unbound
+ * variable, STOP after a fault (no number: an event or a formula bound to
+ * a variable, which is not compiled). */
+static uint32_t deadline(const aslc_program *p, const aslc_cell *args, uint32_t k, aslc_cell *vars, uint64_t *wake) {
   aslc_cell ms;
-  if (!value_at(p, args, 0, vars, &ms)) return p->state->status == ASLC_FAULT ? ASLC_STOP : ASLC_FAIL;
+  if (!value_at(p, args, k, vars, &ms)) return p->state->status == ASLC_FAULT ? ASLC_STOP : ASLC_FAIL;
   if (!aslc_rt_is_number(&ms)) {
-    /* A variable bound to an event or a formula: waiting for one is not compiled. */
     aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED);
     return ASLC_STOP;
   }
   int32_t wait = whole_of(&ms);
-  uint64_t wake = wait < 0 ? UINT64_MAX : aslc_hook_clock() + (uint64_t)wait * 1000u;
-  return aslc_rt_wait_until(p, intention, wake);
+  *wake = wait < 0 ? UINT64_MAX : aslc_hook_clock() + (uint64_t)wait * 1000u;
+  return ASLC_CONTINUE;
+}
+
+/* .wait(ms): the intention waits until then. */
+uint32_t aslc_rt_ia_wait(const aslc_program *p, const aslc_cell *args, uint32_t count, aslc_cell *vars,
+                         uint32_t intention) {
+  (void)count;
+  uint64_t wake;
+  uint32_t outcome = deadline(p, args, 0, vars, &wake);
+  return outcome == ASLC_CONTINUE ? aslc_rt_wait_until(p, intention, wake) : outcome;
 }
 
 uint32_t aslc_rt_ia_wait_event(const aslc_program *p, uint32_t trigger, const aslc_cell *args, uint32_t count,
                                aslc_cell *vars, uint32_t intention) {
   uint64_t timeout = UINT64_MAX;
-  if (count > 1) {
-    aslc_cell ms;
-    if (!value_at(p, args, 1, vars, &ms)) return p->state->status == ASLC_FAULT ? ASLC_STOP : ASLC_FAIL;
-    if (!aslc_rt_is_number(&ms)) {
-      aslc_rt_fault(p, ASLC_FAULT_UNSUPPORTED);
-      return ASLC_STOP;
-    }
-    int32_t wait = whole_of(&ms);
-    if (wait >= 0) timeout = aslc_hook_clock() + (uint64_t)wait * 1000u;
-  }
-  return aslc_rt_wait_event(p, intention, trigger, args, timeout, count > 2);
+  uint32_t outcome = count > 1 ? deadline(p, args, 1, vars, &timeout) : ASLC_CONTINUE;
+  return outcome == ASLC_CONTINUE ? aslc_rt_wait_event(p, intention, trigger, args, timeout, count > 2) : outcome;
 }
 
 static uint64_t milliseconds(void) { return aslc_hook_clock() / 1000u; }
