@@ -33,7 +33,8 @@ void boundByLibraryCall(const Literal& l, Names& bound) {
 
 class Walker {
  public:
-  Walker(GoalBindings goals, BindingVisitor& visitor) : goals_(goals), visitor_(visitor) {}
+  Walker(GoalBindings goals, BindingVisitor& visitor, const Interface* interface)
+      : goals_(goals), visitor_(visitor), interface_(interface) {}
 
   void body(const Body& b, Names& bound) {
     for (const Formula& f : b.formulas) formula(f, bound);
@@ -78,13 +79,15 @@ class Walker {
         return;
       case FormulaKind::Action:
         if (const auto* l = f.term->as<Literal>(); l && l->isInternalAction()) boundByLibraryCall(*l, bound);
+        else if (l) boundByAction(*l, interface_, bound);
         return;
-      default: return;  // actions, .print, !!g, belief additions, and -b (which may find nothing) bind nothing
+      default: return;  // .print, !!g, belief additions, and -b (which may find nothing) bind nothing
     }
   }
 
   GoalBindings goals_;
   BindingVisitor& visitor_;
+  const Interface* interface_;
 };
 
 // Records, for each goal posted, which of its arguments are ground there.
@@ -169,22 +172,32 @@ Names boundAtStart(const Plan& plan, const GroundArguments& ground) {
   return bound;
 }
 
-void walkBindings(const Plan& plan, const GroundArguments& ground, GoalBindings goals, BindingVisitor& visitor) {
+void boundByAction(const Literal& action, const Interface* interface, Names& bound) {
+  if (!interface || action.functorKind != FunctorKind::Atom) return;
+  const InterfaceDecl* decl = interface->action(action.functor, action.args.size());
+  if (!decl) return;
+  for (std::size_t k = 0; k < action.args.size(); ++k) {
+    if (decl->isOutput(k)) addVariables(*action.args[k], bound);
+  }
+}
+
+void walkBindings(const Plan& plan, const GroundArguments& ground, GoalBindings goals, BindingVisitor& visitor,
+                  const Interface* interface) {
   Names bound = boundAtStart(plan, ground);
   if (plan.context) {
     visitor.condition(*plan.context, bound);
     boundByContext(*plan.context, bound);
   }
-  if (plan.body) Walker(goals, visitor).body(*plan.body, bound);
+  if (plan.body) Walker(goals, visitor, interface).body(*plan.body, bound);
 }
 
 // Starts from "every argument ground" and only loses, so it ends. Initial
 // goals are constants.
-GroundArguments groundArguments(const Agent& agent, GoalBindings goals) {
+GroundArguments groundArguments(const Agent& agent, GoalBindings goals, const Interface* interface) {
   GroundArguments ground;
   for (bool changed = true; changed;) {
     PostedArguments posted(ground);
-    for (const Plan& plan : agent.plans) walkBindings(plan, ground, goals, posted);
+    for (const Plan& plan : agent.plans) walkBindings(plan, ground, goals, posted, interface);
     changed = posted.changed;
   }
   return ground;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "frontend/Ast.h"
+#include "frontend/Interface.h"
 #include "frontend/Signature.h"
 
 namespace aslc::analysis {
@@ -25,7 +26,8 @@ using GroundArguments = std::map<std::pair<ast::TriggerType, Signature>, std::ve
 // plan may leave one unbound, so only what must not be wrong says Unknown.
 enum class GoalBindings { Unknown, Bind };
 
-GroundArguments groundArguments(const ast::Agent& agent, GoalBindings goals);
+// `interface` (null: none given) declares the actions' `out` parameters.
+GroundArguments groundArguments(const ast::Agent& agent, GoalBindings goals, const Interface* interface);
 
 // The names of `names` that occur in `term` (its annotations included):
 // what a pass that keeps a set of bound variables per formula needs to keep
@@ -58,6 +60,11 @@ Names boundAtStart(const ast::Plan& plan, const GroundArguments& ground);
 
 // Visits the context and the body in order. Inside a branch, loop or fork,
 // what it binds stays there.
-void walkBindings(const ast::Plan& plan, const GroundArguments& ground, GoalBindings goals, BindingVisitor& visitor);
+// An action that succeeded has bound the variables of its `out` arguments.
+void walkBindings(const ast::Plan& plan, const GroundArguments& ground, GoalBindings goals, BindingVisitor& visitor,
+                  const Interface* interface);
+
+// Adds the variables of the arguments a declared action writes (`out`).
+void boundByAction(const ast::Literal& action, const Interface* interface, Names& bound);
 
 }  // namespace aslc::analysis

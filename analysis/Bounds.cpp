@@ -406,7 +406,7 @@ Bounds computeBounds(const Program& program, Target target, const SourceManager&
 
   Explorer explorer(program, sources, percepts);
   const std::vector<PlanCode>& code = explorer.plans();
-  TermFlows flows = collectTermFlows(program.agent());
+  TermFlows flows = collectTermFlows(program.agent(), program.interface());
   // How many beliefs each predicate holds needs no widths (the cells each
   // takes come below): a .findall's result is sized from it, and the
   // exploration posts an .abolish's events for it.

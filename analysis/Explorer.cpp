@@ -664,7 +664,7 @@ Explorer::Explorer(const Program& program, const SourceManager& sources, std::ve
   const ast::Agent& agent = program.agent();
   for (std::size_t i = 0; i < agent.plans.size(); ++i) {
     auto key = keyOf(agent.plans[i].trigger);
-    if (key) code_.push_back(compilePlan(agent.plans[i], i, *key, program.groundArguments()));
+    if (key) code_.push_back(compilePlan(agent.plans[i], i, *key, program.groundArguments(), program.interface()));
   }
 }
 

@@ -379,13 +379,29 @@ class Checker {
       return;
     }
     std::string name = beliefName(l);
-    std::string need = "the action " + quoted(name);
-    std::vector<Typed> types = arguments(l, env, &need);
-    // Environment actions bind nothing: their arguments are values.
+    const InterfaceDecl* decl = program_.action({name, l.arity()});
+    std::string need = std::string(decl && decl->kind == InterfaceDecl::Kind::Internal ? "the internal action " : "the action ") + quoted(name);
+    // The arguments are values, but for the `out` ones, which the action
+    // binds when it succeeds.
+    std::vector<Typed> types;
+    for (std::size_t k = 0; k < l.args.size(); ++k) {
+      types.push_back(value(*l.args[k], env, decl && decl->isOutput(k) ? nullptr : &need));
+    }
+    for (const TermPtr& a : l.annotations) value(*a, env, &need);
     if (program_.interface()) {
       declaredAction(l, name, types);
     } else {
       inferredAction(l, name, types);
+    }
+    if (!decl) return;
+    for (std::size_t k = 0; k < l.args.size(); ++k) {
+      if (!decl->isOutput(k)) continue;
+      const auto* v = l.args[k]->as<Variable>();
+      if (v && !v->anonymous()) {
+        env.bind(v->name, {boundType(decl->params[k]), v->range});
+        env.learn(v->name, {boundType(decl->params[k]), v->range});
+      }
+      bindAll(*l.args[k], env);
     }
   }
 
@@ -804,18 +820,20 @@ class Checker {
   }
 
   void declaredAction(const Literal& l, const std::string& name, const std::vector<Typed>& types) {
+    InterfaceDecl::Kind kind = name.find('.') != std::string::npos ? InterfaceDecl::Kind::Internal : InterfaceDecl::Kind::Action;
+    std::string what(spelling(kind));
     if (const InterfaceDecl* decl = program_.action({name, l.arity()})) {
       for (std::size_t i = 0; i < types.size(); ++i) {
         Type param = typeOf(decl->params[i]);
-        if (!accepts(param, types[i].type)) wrongType(i + 1, "action", name, param, types[i], l.args[i]->range);
+        if (!accepts(param, types[i].type)) wrongType(i + 1, what, name, param, types[i], l.args[i]->range);
       }
       return;
     }
     std::vector<const InterfaceDecl*> decls;
-    std::set<std::size_t> arities = declaredArities(InterfaceDecl::Kind::Action, name, &decls);
+    std::set<std::size_t> arities = declaredArities(kind, name, &decls);
     if (!arities.empty()) {
       Pending& diag =
-          diagnose(DiagId::WrongArity, l.range, {"action", name, argumentCount(arities), std::to_string(l.arity())});
+          diagnose(DiagId::WrongArity, l.range, {what, name, argumentCount(arities), std::to_string(l.arity())});
       for (const InterfaceDecl* d : decls) diag.note(d->nameRange, quoted(d->name) + " is declared here");
       return;
     }

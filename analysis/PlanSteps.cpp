@@ -188,7 +188,8 @@ bool isAtomic(const Plan& plan) {
   });
 }
 
-PlanCode compilePlan(const Plan& plan, std::size_t index, const TriggerKey& trigger, const GroundArguments& ground) {
+PlanCode compilePlan(const Plan& plan, std::size_t index, const TriggerKey& trigger, const GroundArguments& ground,
+                     const Interface* interface) {
   PlanCode code{index, trigger, {}, true, {}, 0};
   code.atomic = isAtomic(plan);
   if (plan.context) {
@@ -210,7 +211,7 @@ PlanCode compilePlan(const Plan& plan, std::size_t index, const TriggerKey& trig
   // Only what is certain counts as bound here: a tail call or a goal that
   // hands nothing back must not lose a binding Jason would make.
   BoundBeforeGoals bound;
-  walkBindings(plan, ground, GoalBindings::Unknown, bound);
+  walkBindings(plan, ground, GoalBindings::Unknown, bound, interface);
   std::set<std::string> triggerVars;
   forEachVariable(*plan.trigger.literal, [&](const std::string& name, SourceRange) { triggerVars.insert(name); });
   for (std::size_t pc = 0; pc < code.steps.size(); ++pc) {

@@ -77,8 +77,10 @@ struct PlanCode {
 // Whether a plan's label carries Jason's `atomic` annotation.
 bool isAtomic(const ast::Plan& plan);
 
-// `ground`: Program::groundArguments(), for what the trigger binds.
-PlanCode compilePlan(const ast::Plan& plan, std::size_t index, const TriggerKey& trigger, const GroundArguments& ground);
+// `ground`: Program::groundArguments(), for what the trigger binds;
+// `interface`: Program::interface(), for what actions bind.
+PlanCode compilePlan(const ast::Plan& plan, std::size_t index, const TriggerKey& trigger, const GroundArguments& ground,
+                     const Interface* interface);
 
 // The literals an expression queries (those under &, |, not), in order.
 void forEachQueried(const ast::Term& expression, const std::function<void(const ast::Literal&)>& visit);

@@ -14,7 +14,7 @@ Program::Program(const ast::Agent& agent, const Interface* interface)
     : agent_(agent),
       interface_(interface),
       inventory_(takeInventory(agent)),
-      ground_(analysis::groundArguments(agent, GoalBindings::Unknown)) {
+      ground_(analysis::groundArguments(agent, GoalBindings::Unknown, interface)) {
   for (std::size_t i = 0; i < agent.plans.size(); ++i) {
     if (auto key = keyOf(agent.plans[i].trigger)) plans_[*key].push_back(i);
   }
@@ -31,7 +31,7 @@ const InterfaceDecl* Program::percept(const Signature& signature) const {
 }
 
 const InterfaceDecl* Program::action(const Signature& signature) const {
-  return interface_ ? interface_->find(InterfaceDecl::Kind::Action, signature.name, signature.arity) : nullptr;
+  return interface_ ? interface_->action(signature.name, signature.arity) : nullptr;
 }
 
 bool Program::agentManaged(const Signature& signature) const {

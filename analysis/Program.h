@@ -42,6 +42,7 @@ class Program {
 
   // A declared percept, or (without an interface) null.
   const InterfaceDecl* percept(const Signature& signature) const;
+  // A declared action, or (named `lib.name`) user internal action.
   const InterfaceDecl* action(const Signature& signature) const;
   // True if the agent itself can hold `signature` as a belief: initial
   // beliefs, rule heads, beliefs it adds.

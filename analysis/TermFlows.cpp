@@ -91,7 +91,7 @@ RuleGround ruleGround(const Agent& agent, const std::vector<Use>& calls) {
 // The uses and meets of every plan, each with what is bound before it.
 class Collector : public BindingVisitor {
  public:
-  explicit Collector(const Agent& agent) : agent_(agent), rules_(rulesOf(agent)) {}
+  Collector(const Agent& agent, const Interface* interface) : agent_(agent), interface_(interface), rules_(rulesOf(agent)) {}
 
   std::vector<Use> uses;
   std::vector<Meet> meets;
@@ -115,7 +115,7 @@ class Collector : public BindingVisitor {
     // A finished goal counts as binding its arguments: a plan that leaves
     // one unbound lets a later formula bind it, and a larger term than its
     // room then faults TERM_TOO_LARGE (docs/bounds.md).
-    walkBindings(plan, ground, GoalBindings::Bind, *this);
+    walkBindings(plan, ground, GoalBindings::Bind, *this, interface_);
   }
 
   // Clause `k` of the rules, in scope `scope`: its head meets the calls'
@@ -259,6 +259,7 @@ class Collector : public BindingVisitor {
   }
 
   const Agent& agent_;
+  const Interface* interface_;
   std::map<Signature, std::vector<std::size_t>> rules_;
   std::size_t plan_ = 0;
   Names seen_;  // the plan's variables that occurred before the formula visited
@@ -266,9 +267,9 @@ class Collector : public BindingVisitor {
 
 }  // namespace
 
-TermFlows collectTermFlows(const Agent& agent) {
-  GroundArguments ground = groundArguments(agent, GoalBindings::Bind);
-  Collector collected(agent);
+TermFlows collectTermFlows(const Agent& agent, const Interface* interface) {
+  GroundArguments ground = groundArguments(agent, GoalBindings::Bind, interface);
+  Collector collected(agent, interface);
   for (std::size_t i = 0; i < agent.plans.size(); ++i) collected.plan(i, ground);
   RuleGround calls = ruleGround(agent, collected.uses);
   for (std::size_t k = 0; k < agent.rules.size(); ++k) collected.clause(k, agent.plans.size() + k, calls);

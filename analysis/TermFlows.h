@@ -68,6 +68,7 @@ struct TermFlows {
   std::map<Channel, std::vector<std::size_t>> answers;             // the scopes that answer each goal and rule
 };
 
-TermFlows collectTermFlows(const ast::Agent& agent);
+// `interface` (null: none given) declares what actions bind.
+TermFlows collectTermFlows(const ast::Agent& agent, const Interface* interface);
 
 }  // namespace aslc::analysis

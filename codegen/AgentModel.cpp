@@ -565,7 +565,7 @@ class Lowerer {
   // ------------------------------------------------------------ plans
 
   PlanModel lowerPlan(const Plan& plan, std::size_t index, const TriggerKey& key, std::uint16_t triggerId) {
-    analysis::PlanCode code = analysis::compilePlan(plan, index, key, program_.groundArguments());
+    analysis::PlanCode code = analysis::compilePlan(plan, index, key, program_.groundArguments(), program_.interface());
     PlanModel m;
     m.trigger = triggerId;
     const analysis::FrameLayout& layout = bounds_.frames.at(index);
@@ -641,8 +641,12 @@ class Lowerer {
           return;
         }
         for (std::size_t k = 0; k < s.action->params.size(); ++k) {
-          if (s.action->params[k] == ValueType::Term) {
+          ValueType type = s.action->params[k];
+          if (type == ValueType::Term) {
             unsupported(literal->args[k]->range, "an action argument of type 'term'", "terms cannot cross the C interface yet");
+          } else if (s.action->isOutput(k) && type != ValueType::Int && type != ValueType::Float) {
+            unsupported(literal->args[k]->range, "an 'out' parameter of type '" + std::string(spelling(type)) + "'",
+                        "a name the C code returns would need a store of names made at run time; int and float are compiled");
           }
         }
         s.args = pattern(literal->args, &vars);

@@ -2,6 +2,7 @@
 
 #include "frontend/StandardLibrary.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -17,7 +18,12 @@ std::vector<std::string> entryPoints(const AgentModel& model) {
   return {model.name + "_init", model.name + "_step", model.name + "_stats"};
 }
 
-std::string actionSymbol(const std::string& name) { return "aslc_action_" + name; }
+std::string actionSymbol(const InterfaceDecl& decl) {
+  if (decl.kind != InterfaceDecl::Kind::Internal) return "aslc_action_" + decl.name;
+  std::string symbol = "aslc_internal_" + decl.name;
+  std::replace(symbol.begin(), symbol.end(), '.', '_');
+  return symbol;
+}
 std::string perceptSymbol(const std::string& name) { return "aslc_percept_" + name; }
 
 namespace {
@@ -136,6 +142,7 @@ class Emitter {
     rtStep_ = declare("aslc_rt_step", i32_, {ptr_});
     rtStats_ = declare("aslc_rt_stats", v, {ptr_, ptr_});
     rtUnifyArgs_ = declare("aslc_rt_unify_args", i32_, {ptr_, ptr_, i32_, ptr_, ptr_, ptr_});
+    rtUnify_ = declare("aslc_rt_unify", i32_, {ptr_, ptr_, ptr_, ptr_, ptr_});
     rtUnifyEvent_ = declare("aslc_rt_unify_event", i32_, {ptr_, i32_, ptr_, i32_, ptr_, ptr_, ptr_});
     rtUndo_ = declare("aslc_rt_undo", v, {ptr_, ptr_, i32_});
     loopMark_ = declare(kLoopMarkFunction, v, {i32_});
@@ -1017,25 +1024,51 @@ class Emitter {
     b_.CreateStore(b_.CreateLoad(i32_, n), b_.CreateStructGEP(cell_, cell, 3));
   }
 
+  // An action or user internal action: the in arguments converted to C
+  // values, an `out` one the address of a local (0 until the C code writes
+  // it); when the call succeeds, each out argument unifies with the value
+  // written, as Jason's does with the feedback of an operation: a variable
+  // is bound, a value must be equal or the action fails.
   void emitAction(const StepModel& step, const Scope& s, Value* pcPtr) {
     const InterfaceDecl& decl = *step.action;
     std::vector<Type*> params;
-    for (ValueType t : decl.params) params.push_back(cType(t));
-    Function* action = interfaceFunction(actionSymbol(decl.name), params);
+    for (std::size_t k = 0; k < decl.params.size(); ++k) params.push_back(decl.isOutput(k) ? ptr_ : cType(decl.params[k]));
+    Function* action = interfaceFunction(actionSymbol(decl), params);
     std::vector<Value*> args;
+    std::vector<std::pair<std::size_t, PatternRef>> outs;  // parameter, argument pattern
     std::uint32_t offset = step.args.offset;
     for (std::size_t k = 0; k < decl.params.size(); ++k) {
-      Value* slot = entryAlloca(params[k], "arg");
-      Function* convert = decl.params[k] == ValueType::Int ? rtArgInt_ : decl.params[k] == ValueType::Float ? rtArgFloat_ : rtArgText_;
       PatternRef one{offset, 1};
+      offset += m_.pool[offset].size;
+      Value* slot = entryAlloca(cType(decl.params[k]), "arg");
+      if (decl.isOutput(k)) {
+        b_.CreateStore(Constant::getNullValue(cType(decl.params[k])), slot);
+        args.push_back(slot);
+        outs.emplace_back(k, one);
+        continue;
+      }
+      Function* convert = decl.params[k] == ValueType::Int ? rtArgInt_ : decl.params[k] == ValueType::Float ? rtArgFloat_ : rtArgText_;
       failUnless(b_.CreateCall(convert, {s.program, patternPtr(one), s.vars, slot}));
       args.push_back(b_.CreateLoad(params[k], slot));
-      offset += m_.pool[offset].size;
     }
     CallInst* result = b_.CreateCall(action, args);
     result->addRetAttr(Attribute::ZExt);
     failUnless(result);
+    if (!outs.empty()) b_.CreateStore(u32(0), trailCount(s));
+    for (const auto& [k, pattern] : outs) {
+      Value* cell = entryAlloca(cell_, "out.cell");
+      storeValueCell(decl.params[k], b_.CreateLoad(cType(decl.params[k]), args[k]), cell);
+      failUnless(b_.CreateCall(rtUnify_, {s.program, patternPtr(pattern), cell, s.vars, s.trail}));
+    }
     retOutcome(pcPtr, step.next, kContinue);
+  }
+
+  // An int or float C value as a ground cell (INT or FLOAT) at `cell`.
+  void storeValueCell(ValueType type, Value* value, Value* cell) {
+    bool isFloat = type == ValueType::Float;
+    b_.CreateStore(ConstantStruct::get(cell_, {ConstantInt::get(i8_, isFloat ? kFloat : kInt), ConstantInt::get(i8_, 0), u16(1), u32(0)}), cell);
+    if (isFloat) value = b_.CreateBitCast(value, i32_);
+    b_.CreateStore(value, b_.CreateStructGEP(cell_, cell, 3));
   }
 
   // Whether a plan has a trigger for a change of this belief.
@@ -1094,12 +1127,8 @@ class Emitter {
       ArrayType* cellsType = ArrayType::get(cell_, outs.size());
       Value* cells = entryAlloca(cellsType, "percept.cells");
       for (std::size_t a = 0; a < outs.size(); ++a) {
-        bool isFloat = decl.params[a] == ValueType::Float;
         Value* cell = b_.CreateConstInBoundsGEP2_32(cellsType, cells, 0, a);
-        b_.CreateStore(ConstantStruct::get(cell_, {ConstantInt::get(i8_, isFloat ? kFloat : kInt), ConstantInt::get(i8_, 0), u16(1), u32(0)}), cell);
-        Value* value = b_.CreateLoad(cType(decl.params[a]), outs[a]);
-        if (isFloat) value = b_.CreateBitCast(value, i32_);
-        b_.CreateStore(value, b_.CreateStructGEP(cell_, cell, 3));
+        storeValueCell(decl.params[a], b_.CreateLoad(cType(decl.params[a]), outs[a]), cell);
       }
       b_.CreateCall(rtPercept_, {program, u32(k), b_.CreateZExt(present, i32_), cells});
     }
@@ -1323,7 +1352,7 @@ class Emitter {
   GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr,
                  *wakeTimes_ = nullptr;
   std::vector<GlobalVariable*> beliefStores_;
-  Function *rtInit_, *rtStep_, *rtStats_, *rtUnifyArgs_, *rtUnifyEvent_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,
+  Function *rtInit_, *rtStep_, *rtStats_, *rtUnify_, *rtUnifyArgs_, *rtUnifyEvent_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,
       *rtPrint_, *rtBeliefMatch_, *rtAdd_, *rtRemove_, *rtReplace_, *rtPercept_, *rtPostGoal_,
       *rtPostGoal0_, *rtDropAll_, *rtFramesOf_, *rtPerceptFlip_, *rtFault_, *rtSolverReset_, *rtSolverMark_, *rtSolverCut_, *rtRuleFirst_, *rtRuleNext_,
       *loopMark_;

@@ -34,8 +34,9 @@ inline constexpr std::uint32_t kLoopConstantMark = 0x10000;
 inline constexpr std::uint32_t kLoopSubsetCallsMark = 12;
 inline constexpr std::uint32_t kLoopRuleSolutionsMark = 17;
 
-// The C names of an interface function: aslc_action_NAME, aslc_percept_NAME.
-std::string actionSymbol(const std::string& name);
+// The C names of an interface function: aslc_action_NAME,
+// aslc_internal_LIB_NAME (`internal LIB.NAME`, each '.' a '_'), aslc_percept_NAME.
+std::string actionSymbol(const InterfaceDecl& decl);
 std::string perceptSymbol(const std::string& name);
 
 }  // namespace aslc::codegen

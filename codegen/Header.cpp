@@ -23,7 +23,8 @@ const char* cType(ValueType t) {
 std::string cPrototype(const std::string& symbol, const InterfaceDecl& decl, bool outParams) {
   std::string text = "bool " + symbol + "(";
   for (std::size_t k = 0; k < decl.params.size(); ++k) {
-    text += (k ? ", " : "") + std::string(cType(decl.params[k])) + (outParams ? " *" : " ") + "arg" + std::to_string(k);
+    bool pointer = outParams || decl.isOutput(k);
+    text += (k ? ", " : "") + std::string(cType(decl.params[k])) + (pointer ? " *" : " ") + "arg" + std::to_string(k);
   }
   if (decl.params.empty()) text += "void";
   return text + ")";
@@ -38,9 +39,18 @@ void writeHeader(const AgentModel& model, const std::string& source, std::ostrea
       << "void " << model.name << "_init(void);\n"
       << "aslc_status " << model.name << "_step(void);\n"
       << "void " << model.name << "_stats(aslc_stats *out);\n";
-  std::vector<const InterfaceDecl*> actions = actionsCalled(model);
-  if (!actions.empty()) out << "\n/* Actions: return true on success, false on failure. */\n";
-  for (const InterfaceDecl* a : actions) out << cPrototype(actionSymbol(a->name), *a, false) << ";\n";
+  // Environment actions, then user internal actions: the same calls.
+  for (auto kind : {InterfaceDecl::Kind::Action, InterfaceDecl::Kind::Internal}) {
+    std::vector<const InterfaceDecl*> actions;
+    for (const InterfaceDecl* a : actionsCalled(model)) {
+      if (a->kind == kind) actions.push_back(a);
+    }
+    if (actions.empty()) continue;
+    out << (kind == InterfaceDecl::Kind::Action ? "\n/* Actions" : "\n/* Internal actions")
+        << ": return true on success, false on failure; an `out` parameter is a\n"
+           "   pointer, through which a call that succeeds writes its value. */\n";
+    for (const InterfaceDecl* a : actions) out << cPrototype(actionSymbol(*a), *a, false) << ";\n";
+  }
   std::vector<const InterfaceDecl*> percepts = perceptsPolled(model);
   if (!percepts.empty()) {
     out << "\n/* Percepts, polled every reasoning cycle: return true while the percept holds,\n"

@@ -12,8 +12,9 @@ namespace aslc::codegen {
 
 void writeHeader(const AgentModel& model, const std::string& source, std::ostream& out);
 
-// `bool SYMBOL(int32_t arg0, ...)` for an action, or with pointer
-// parameters (`outParams`) for a percept; no semicolon.
+// `bool SYMBOL(int32_t arg0, ...)` for an action (a pointer for each `out`
+// parameter), or with pointer parameters only (`outParams`) for a percept;
+// no semicolon.
 std::string cPrototype(const std::string& symbol, const InterfaceDecl& decl, bool outParams);
 
 }  // namespace aslc::codegen

@@ -195,10 +195,13 @@ void printSummary(const ast::Agent& agent, const Interface& interface, const Sou
   if (!inv.beliefsRemoved.empty()) out << "  beliefs removed: " << listUses(inv.beliefsRemoved) << '\n';
   if (!inv.internalActions.empty()) out << "  internal actions: " << listUses(inv.internalActions) << '\n';
   if (!interface.decls().empty()) {
-    auto actions = std::count_if(interface.decls().begin(), interface.decls().end(),
-                                 [](const InterfaceDecl& d) { return d.kind == InterfaceDecl::Kind::Action; });
-    out << "  interface:      " << plural(static_cast<std::size_t>(actions), "action") << ", "
-        << plural(interface.decls().size() - static_cast<std::size_t>(actions), "percept") << " declared\n";
+    auto count = [&](InterfaceDecl::Kind kind) {
+      return static_cast<std::size_t>(std::count_if(interface.decls().begin(), interface.decls().end(),
+                                                    [kind](const InterfaceDecl& d) { return d.kind == kind; }));
+    };
+    out << "  interface:      " << plural(count(InterfaceDecl::Kind::Action), "action") << ", ";
+    if (std::size_t internal = count(InterfaceDecl::Kind::Internal)) out << plural(internal, "internal action") << ", ";
+    out << plural(count(InterfaceDecl::Kind::Percept), "percept") << " declared\n";
   }
 }
 

@@ -293,7 +293,7 @@ timing::Capacities agentCapacities(const codegen::AgentModel& model) {
 std::map<std::string, std::uint64_t> declaredCosts(const codegen::AgentModel& model) {
   std::map<std::string, std::uint64_t> costs;
   for (const InterfaceDecl* a : codegen::actionsCalled(model)) {
-    if (a->cycles) costs[codegen::actionSymbol(a->name)] = *a->cycles;
+    if (a->cycles) costs[codegen::actionSymbol(*a)] = *a->cycles;
   }
   for (const InterfaceDecl* p : codegen::perceptsPolled(model)) {
     if (p->cycles) costs[codegen::perceptSymbol(p->name)] = *p->cycles;

@@ -45,7 +45,7 @@ void runFrontend(FileId agent, bool interfaceGiven, const IncludeSearch& include
   if (parseOnly || diags.stopped()) return;
   if (out.agentName.empty()) out.agentName = std::filesystem::path(sources.name(agent)).stem().string();
   rewriteSimpleActions(*out.agent, out.agentName);
-  checkEmbeddedProfile(*out.agent, sources, diags);
+  checkEmbeddedProfile(*out.agent, sources, diags, interfaceGiven ? &out.interface : nullptr);
   // The analyses need a well-formed program inside the profile.
   if (diags.hasErrors()) return;
   applyJasonRewrites(*out.agent);

@@ -1,5 +1,7 @@
 #include "driver/RemoteEnvironment.h"
 
+#include <vector>
+
 #include "codegen/Emitter.h"
 #include "codegen/Header.h"
 
@@ -17,23 +19,28 @@ struct Call {
   std::string symbol;
 };
 
-// Device side: arguments go out as words; a percept's come back as words.
+// Whether the call's parameter `k` comes back from the host: a percept's
+// values and an action's `out` arguments do.
+bool comesBack(const Call& call, std::size_t k) { return call.percept || call.decl->isOutput(k); }
+
+// Device side: the in arguments go out as words, the others come back as
+// words (the server sends 0 for those the C code leaves unwritten).
 std::string deviceStub(const Call& call, unsigned index) {
   std::size_t n = call.decl->params.size();
-  std::string words = n ? "words" : "0";
+  std::vector<std::size_t> in, out;
+  for (std::size_t k = 0; k < n; ++k) (comesBack(call, k) ? out : in).push_back(k);
   std::string text = codegen::cPrototype(call.symbol, *call.decl, call.percept) + " {\n";
-  if (n) text += "  unsigned words[" + std::to_string(n) + "];\n";
-  if (!call.percept) {
-    for (std::size_t k = 0; k < n; ++k) {
-      text += "  memcpy(&words[" + std::to_string(k) + "], &arg" + std::to_string(k) + ", 4);\n";
-    }
-    return text + "  return call(" + std::to_string(index) + ", " + words + ", " + std::to_string(n) + ", 0, 0);\n}\n";
+  if (!in.empty()) text += "  unsigned args[" + std::to_string(in.size()) + "];\n";
+  if (!out.empty()) text += "  unsigned results[" + std::to_string(out.size()) + "];\n";
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    text += "  memcpy(&args[" + std::to_string(i) + "], &arg" + std::to_string(in[i]) + ", 4);\n";
   }
-  text += "  bool holds = call(" + std::to_string(index) + ", 0, 0, " + words + ", " + std::to_string(n) + ");\n";
-  for (std::size_t k = 0; k < n; ++k) {
-    text += "  memcpy(arg" + std::to_string(k) + ", &words[" + std::to_string(k) + "], 4);\n";
+  text += "  bool ok = call(" + std::to_string(index) + ", " + (in.empty() ? "0" : "args") + ", " + std::to_string(in.size()) +
+          ", " + (out.empty() ? "0" : "results") + ", " + std::to_string(out.size()) + ");\n";
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    text += "  memcpy(arg" + std::to_string(out[i]) + ", &results[" + std::to_string(i) + "], 4);\n";
   }
-  return text + "  return holds;\n}\n";
+  return text + "  return ok;\n}\n";
 }
 
 // Server side: one case of the dispatch switch.
@@ -41,17 +48,19 @@ std::string serverCase(const Call& call, unsigned index) {
   std::size_t n = call.decl->params.size();
   std::string text = "      case " + std::to_string(index) + ": {\n";
   std::string args;
+  std::vector<std::size_t> back;
   for (std::size_t k = 0; k < n; ++k) {
     std::string arg = "arg" + std::to_string(k);
-    text += std::string("        ") + cType(call.decl->params[k]) + " " + arg + ";\n";
-    if (!call.percept) text += "        take(&at, &" + arg + ");\n";
-    args += (k ? ", " : "") + std::string(call.percept ? "&" : "") + arg;
+    text += std::string("        ") + cType(call.decl->params[k]) + " " + arg + " = 0;\n";
+    if (comesBack(call, k)) back.push_back(k);
+    else text += "        take(&at, &" + arg + ");\n";
+    args += (k ? ", " : "") + std::string(comesBack(call, k) ? "&" : "") + arg;
   }
   text += "        ok = " + call.symbol + "(" + args + ");\n";
-  if (call.percept) {
-    for (std::size_t k = 0; k < n; ++k) text += "        memcpy(&out[" + std::to_string(k) + "], &arg" + std::to_string(k) + ", 4);\n";
-    text += "        nout = " + std::to_string(n) + ";\n";
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    text += "        memcpy(&out[" + std::to_string(i) + "], &arg" + std::to_string(back[i]) + ", 4);\n";
   }
+  if (!back.empty()) text += "        nout = " + std::to_string(back.size()) + ";\n";
   return text + "        break;\n      }\n";
 }
 
@@ -117,7 +126,7 @@ const char* const kServerTail =
 
 std::optional<RemoteEnvironment> remoteEnvironment(const codegen::AgentModel& model, std::string& error) {
   std::vector<Call> calls;
-  for (const InterfaceDecl* a : codegen::actionsCalled(model)) calls.push_back({a, false, codegen::actionSymbol(a->name)});
+  for (const InterfaceDecl* a : codegen::actionsCalled(model)) calls.push_back({a, false, codegen::actionSymbol(*a)});
   for (const InterfaceDecl* p : codegen::perceptsPolled(model)) calls.push_back({p, true, codegen::perceptSymbol(p->name)});
   RemoteEnvironment env{kDeviceHead, kServerHead};
   unsigned index = kFirstCall;

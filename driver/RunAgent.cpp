@@ -31,16 +31,20 @@ namespace {
 
 // ------------------------------------------------------------ environments
 
-// The stub environment: every action the agent calls succeeds, no percept holds.
+// The stub environment: every action the agent calls succeeds, writing 0
+// to its `out` parameters (int and float, the ones compiled); no percept holds.
 std::string stubEnvironment(const codegen::AgentModel& model) {
   auto define = [](std::string prototype, const InterfaceDecl& d, const char* result) {
     std::string body;
-    for (std::size_t k = 0; k < d.params.size(); ++k) body += "(void)arg" + std::to_string(k) + "; ";
+    for (std::size_t k = 0; k < d.params.size(); ++k) {
+      std::string arg = "arg" + std::to_string(k);
+      body += d.isOutput(k) ? "*" + arg + " = 0; " : "(void)" + arg + "; ";
+    }
     return prototype + " { " + body + "return " + result + "; }\n";
   };
   std::string text = "#include \"agent.h\"\n";
   for (const InterfaceDecl* a : codegen::actionsCalled(model)) {
-    text += define(codegen::cPrototype(codegen::actionSymbol(a->name), *a, false), *a, "true");
+    text += define(codegen::cPrototype(codegen::actionSymbol(*a), *a, false), *a, "true");
   }
   for (const InterfaceDecl* p : codegen::perceptsPolled(model)) {
     text += define(codegen::cPrototype(codegen::perceptSymbol(p->name), *p, true), *p, "false");

@@ -609,13 +609,15 @@ std::string AstBuilder::stringValue(antlr4::Token* token) {
 // ------------------------------------------------------------------ interface files
 
 std::optional<InterfaceDecl> AstBuilder::interfaceDecl(P::InterfaceDeclContext* ctx) {
-  static constexpr std::string_view kKeywords[] = {"action", "percept", "belief", "budget"};
+  static constexpr std::string_view kKeywords[] = {"action", "internal", "percept", "belief", "budget"};
   static constexpr std::string_view kTypes[] = {"int", "float", "atom", "string", "term"};
   InterfaceDecl decl;
   decl.range = range(ctx);
   std::string_view keyword = text(ctx->keyword);
   if (keyword == "action") {
     decl.kind = InterfaceDecl::Kind::Action;
+  } else if (keyword == "internal") {
+    decl.kind = InterfaceDecl::Kind::Internal;
   } else if (keyword == "percept") {
     decl.kind = InterfaceDecl::Kind::Percept;
   } else if (keyword == "belief") {
@@ -626,17 +628,61 @@ std::optional<InterfaceDecl> AstBuilder::interfaceDecl(P::InterfaceDeclContext* 
     diags_.report(DiagId::UnknownInterfaceDecl, range(ctx->keyword), {std::string(keyword), didYouMean(keyword, kKeywords)});
     return std::nullopt;
   }
-  auto* s = dynamic_cast<P::StructLiteralContext*>(ctx->literal());
   bool annotationsAllowed = decl.kind != InterfaceDecl::Kind::Budget;
-  if (!s || s->neg || s->namespacePrefix() || (s->annotations() && !annotationsAllowed) ||
-      s->functor()->getStart()->getType() != L::ATOM) {
-    diags_.report(DiagId::InvalidInterfaceDecl, range(ctx->literal()),
-                  {"expected a name and parameter types, such as 'set_motors(int, int)'"});
+  bool actionLike = decl.kind == InterfaceDecl::Kind::Action || decl.kind == InterfaceDecl::Kind::Internal;
+  // The name and parameters: a literal, or the form with `out` parameters.
+  struct Param {
+    SourceRange range;
+    std::string_view type;
+    antlr4::Token* mode = nullptr;  // `out`
+  };
+  std::vector<Param> params;
+  P::FunctorContext* functor = nullptr;
+  P::AnnotationsContext* annotations = nullptr;
+  std::vector<P::TermContext*> args;
+  if (ctx->literal()) {
+    auto* s = dynamic_cast<P::StructLiteralContext*>(ctx->literal());
+    if (!s || s->neg || s->namespacePrefix() || (s->annotations() && !annotationsAllowed) ||
+        s->functor()->getStart()->getType() != L::ATOM) {
+      diags_.report(DiagId::InvalidInterfaceDecl, range(ctx->literal()),
+                    {"expected a name and parameter types, such as 'set_motors(int, int)'"});
+      return std::nullopt;
+    }
+    functor = s->functor();
+    annotations = s->annotations();
+    if (s->terms()) args = s->terms()->term();
+    for (auto* t : args) params.push_back({range(t), sources_.text(range(t))});
+  } else {
+    functor = ctx->functor();
+    annotations = ctx->annotations();
+    if (functor->getStart()->getType() != L::ATOM || !annotationsAllowed) {
+      diags_.report(DiagId::InvalidInterfaceDecl, range(functor), {"expected a name and parameter types, such as 'set_motors(int, int)'"});
+      return std::nullopt;
+    }
+    // The parameters in order: `outParam` is the first with a direction.
+    for (auto* child : ctx->children) {
+      if (auto* p = dynamic_cast<P::InterfaceParamContext*>(child)) {
+        params.push_back({range(p->typeName), text(p->typeName), p->direction});
+      } else if (auto* o = dynamic_cast<P::OutParamContext*>(child)) {
+        params.push_back({range(o->typeName), text(o->typeName), o->direction});
+      }
+    }
+  }
+  decl.name = text(functor->getStart());
+  decl.nameRange = range(functor);
+  // An internal action is named with its library (`mylib.dist`); a name
+  // with a '.' in a body is one (Jason), so an environment action has none.
+  bool dotted = decl.name.find('.') != std::string::npos;
+  if (decl.kind == InterfaceDecl::Kind::Internal && (!dotted || decl.name[0] == '.')) {
+    diags_.report(DiagId::InvalidInterfaceDecl, decl.nameRange,
+                  {"expected an internal action named with its library, such as 'mylib.dist' (a leading '.' names the standard library)"});
     return std::nullopt;
   }
-  decl.name = text(s->functor()->getStart());
-  decl.nameRange = range(s->functor());
-  auto args = s->terms() ? s->terms()->term() : std::vector<P::TermContext*>{};
+  if (decl.kind == InterfaceDecl::Kind::Action && dotted) {
+    diags_.report(DiagId::InvalidInterfaceDecl, decl.nameRange,
+                  {"a name with a '.' is an internal action; declare it as 'internal " + decl.name + "(...)'"});
+    return std::nullopt;
+  }
 
   // `budget name(N)`, `[capacity(N)]` and `[cycles(N)]` take a positive
   // integer.
@@ -657,8 +703,8 @@ std::optional<InterfaceDecl> AstBuilder::interfaceDecl(P::InterfaceDeclContext* 
     const Literal* phase = nullptr;
     TermPtr phaseTerm = cycles && args.size() == 2 ? logExpr(args[0]->logExpr()) : nullptr;
     if (phaseTerm) phase = phaseTerm->as<Literal>();
-    if (args.size() != (cycles ? 2u : 1u) || (cycles && (!phase || !phase->args.empty()))) {
-      diags_.report(DiagId::InvalidInterfaceDecl, range(ctx->literal()),
+    if (!ctx->literal() || args.size() != (cycles ? 2u : 1u) || (cycles && (!phase || !phase->args.empty()))) {
+      diags_.report(DiagId::InvalidInterfaceDecl, ctx->literal() ? range(ctx->literal()) : decl.nameRange,
                     {cycles ? "expected a budget such as 'cycles(plan_selection, 2000)'"
                             : "expected a budget such as 'ram_bytes(512)'"});
       return std::nullopt;
@@ -668,9 +714,8 @@ std::optional<InterfaceDecl> AstBuilder::interfaceDecl(P::InterfaceDeclContext* 
     if (!decl.capacity) return std::nullopt;
     return decl;
   }
-  for (auto* t : args) {
-    std::string_view name = sources_.text(range(t));
-    SourceRange r = range(t);
+  for (const Param& p : params) {
+    std::string_view name = p.type;
     ValueType type;
     if (name == "int") {
       type = ValueType::Int;
@@ -683,16 +728,28 @@ std::optional<InterfaceDecl> AstBuilder::interfaceDecl(P::InterfaceDeclContext* 
     } else if (name == "term") {
       type = ValueType::Term;
     } else {
-      diags_.report(DiagId::UnknownType, r, {std::string(name), didYouMean(name, kTypes)});
+      diags_.report(DiagId::UnknownType, p.range, {std::string(name), didYouMean(name, kTypes)});
+      return std::nullopt;
+    }
+    if (p.mode && text(p.mode) != "out") {
+      diags_.report(DiagId::InvalidInterfaceDecl, range(p.mode),
+                    {"unknown parameter mode '" + std::string(text(p.mode)) + "'; expected 'out' or a type alone"});
+      return std::nullopt;
+    }
+    if (p.mode && !actionLike) {
+      diags_.report(DiagId::InvalidInterfaceDecl, range(p.mode),
+                    {"only an action's or internal action's parameter can be 'out'; a " + std::string(spelling(decl.kind)) +
+                         "'s values all come from the board"});
       return std::nullopt;
     }
     decl.params.push_back(type);
-    decl.paramRanges.push_back(r);
+    decl.outputs.push_back(p.mode != nullptr);
+    decl.paramRanges.push_back(p.range);
   }
   // A belief's `[capacity(N)]`; an action's or percept's `[cycles(N)]`.
   bool belief = decl.kind == InterfaceDecl::Kind::Belief;
   std::string expected = belief ? "expected 'capacity(N)'" : "expected 'cycles(N)'";
-  if (auto* annotations = s->annotations()) {
+  if (annotations) {
     if (annotations->list()->tail) {
       diags_.report(DiagId::InvalidInterfaceDecl, range(annotations), {expected});
       return std::nullopt;

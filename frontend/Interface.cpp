@@ -16,11 +16,19 @@ std::string_view spelling(ValueType type) {
 std::string_view spelling(InterfaceDecl::Kind kind) {
   switch (kind) {
     case InterfaceDecl::Kind::Action: return "action";
+    case InterfaceDecl::Kind::Internal: return "internal action";
     case InterfaceDecl::Kind::Percept: return "percept";
     case InterfaceDecl::Kind::Belief: return "belief";
     case InterfaceDecl::Kind::Budget: return "budget";
   }
   return "action";
+}
+
+bool InterfaceDecl::hasOutputs() const {
+  for (bool out : outputs) {
+    if (out) return true;
+  }
+  return false;
 }
 
 const InterfaceDecl* Interface::add(InterfaceDecl decl) {
@@ -35,6 +43,11 @@ const InterfaceDecl* Interface::find(InterfaceDecl::Kind kind, std::string_view 
                                      std::string_view phase) const {
   auto it = index_.find(Key{kind, std::string(name), arity, std::string(phase)});
   return it == index_.end() ? nullptr : &decls_[it->second];
+}
+
+const InterfaceDecl* Interface::action(std::string_view name, std::size_t arity) const {
+  bool internal = name.find('.') != std::string_view::npos;
+  return find(internal ? InterfaceDecl::Kind::Internal : InterfaceDecl::Kind::Action, name, arity);
 }
 
 }  // namespace aslc

@@ -2,6 +2,8 @@
 //
 //   action follow_segment.
 //   action set_motors(int, int).
+//   action read_distance(out int).             an output: the C code writes it
+//   internal mylib.dist(int, int, out int).   a user internal action, in C
 //   percept line_position(int).
 //   belief visited(int, int)[capacity(64)].   a belief predicate's capacity
 //   action follow_segment[cycles(4000)].       the most cycles its body takes
@@ -25,16 +27,20 @@ enum class ValueType : std::uint8_t { Int, Float, Atom, String, Term };
 std::string_view spelling(ValueType type);
 
 struct InterfaceDecl {
-  enum class Kind : std::uint8_t { Action, Percept, Belief, Budget };
+  enum class Kind : std::uint8_t { Action, Internal, Percept, Belief, Budget };
   Kind kind = Kind::Action;
   std::string name;
   std::vector<ValueType> params;  // a budget has none
+  std::vector<bool> outputs;      // per parameter: `out`, written by the C code (actions only)
   std::optional<std::uint32_t> capacity;  // Belief: `[capacity(N)]`; Budget: its value
   std::optional<std::uint32_t> cycles;    // Action, Percept: `[cycles(N)]`, its body's worst case
   std::string phase;                      // Budget: `cycles(PHASE, N)`'s phase
   SourceRange range;      // the whole declaration
   SourceRange nameRange;  // the declared name
   std::vector<SourceRange> paramRanges;
+
+  bool isOutput(std::size_t k) const { return k < outputs.size() && outputs[k]; }
+  bool hasOutputs() const;
 };
 std::string_view spelling(InterfaceDecl::Kind kind);
 
@@ -50,6 +56,9 @@ class Interface {
   // `phase`), or null.
   const InterfaceDecl* find(InterfaceDecl::Kind kind, std::string_view name, std::size_t arity,
                             std::string_view phase = {}) const;
+  // What an action formula `name(...)` calls: a user internal action
+  // (`mylib.dist`, a name with a '.', as in Jason) or an environment action.
+  const InterfaceDecl* action(std::string_view name, std::size_t arity) const;
 
  private:
   using Key = std::tuple<InterfaceDecl::Kind, std::string, std::size_t, std::string>;

@@ -29,7 +29,8 @@ enum class Place { Body, Context, Belief, Term };
 
 class Checker {
  public:
-  Checker(const SourceManager& sources, DiagnosticEngine& diags) : sources_(sources), diags_(diags) {}
+  Checker(const SourceManager& sources, DiagnosticEngine& diags, const Interface* interface)
+      : sources_(sources), diags_(diags), interface_(interface) {}
 
   void agent(const Agent& a) {
     for (const ItemRef& item : itemsInSourceOrder(a)) {
@@ -320,9 +321,15 @@ class Checker {
                       "the query it searches is compiled in plan bodies; in contexts and rules it is " + std::string(kNotYet));
           return;
         }
-      } else if (place == Place::Body || place == Place::Context) {
+      } else if ((place == Place::Body || place == Place::Context) && !declaredInternal(l.functor)) {
         unsupported(l.functorRange, "the user-defined internal action '" + l.functor + "'",
-                    "internal actions are Java classes in Jason; declare an action in an interface file instead");
+                    "internal actions are Java classes in Jason; declare it in an interface file, 'internal " + l.functor +
+                        "(TYPES).', to call a C function");
+        return;
+      } else if (place == Place::Context) {
+        // A declared one: a C call, a formula of a plan body.
+        unsupported(l.range, "the user internal action '" + l.functor + "' in a context or rule",
+                    "it is compiled as a formula of a plan body; in contexts and rules it is " + std::string(kNotYet));
         return;
       }
     }
@@ -428,15 +435,25 @@ class Checker {
     return b && b->op >= BinaryOp::Add;
   }
 
+  // Whether the interface declares a user internal action of this name (of
+  // any arity: a call with another one is a wrong-arity error later).
+  bool declaredInternal(const std::string& name) const {
+    if (!interface_) return false;
+    return std::any_of(interface_->decls().begin(), interface_->decls().end(),
+                       [&](const InterfaceDecl& d) { return d.kind == InterfaceDecl::Kind::Internal && d.name == name; });
+  }
+
   const SourceManager& sources_;
   DiagnosticEngine& diags_;
+  const Interface* interface_;
   bool inBody_ = false;  // in a plan body (its formulas and conditions)
 };
 
 }  // namespace
 
-void checkEmbeddedProfile(const ast::Agent& agent, const SourceManager& sources, DiagnosticEngine& diags) {
-  Checker(sources, diags).agent(agent);
+void checkEmbeddedProfile(const ast::Agent& agent, const SourceManager& sources, DiagnosticEngine& diags,
+                          const Interface* interface) {
+  Checker(sources, diags, interface).agent(agent);
 }
 
 }  // namespace aslc

@@ -4,10 +4,14 @@
 #pragma once
 
 #include "frontend/Ast.h"
+#include "frontend/Interface.h"
 #include "support/Diagnostics.h"
 
 namespace aslc {
 
-void checkEmbeddedProfile(const ast::Agent& agent, const SourceManager& sources, DiagnosticEngine& diags);
+// `interface`: the declarations given (null: none), where the user internal
+// actions the agent may call are declared.
+void checkEmbeddedProfile(const ast::Agent& agent, const SourceManager& sources, DiagnosticEngine& diags,
+                          const Interface* interface = nullptr);
 
 }  // namespace aslc

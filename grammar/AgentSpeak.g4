@@ -154,8 +154,15 @@ planTerm
 
 // `action name(type, ...).`, `percept name(type, ...).`, and further
 // declarations of the same shape; the keyword is checked by the builder.
+// A parameter the C code writes is `out TYPE` (`action lookup(string, out
+// int).`), which is no term: the second form, with at least one such
+// parameter, so that the two never match the same declaration.
 interfaceFile : interfaceDecl* EOF ;
-interfaceDecl : keyword=ATOM literal '.' ;
+interfaceDecl
+  : keyword=ATOM (literal | functor '(' (interfaceParam ',')* outParam (',' interfaceParam)* ')' annotations?) '.'
+  ;
+interfaceParam : direction=ATOM? typeName=ATOM ;
+outParam : direction=ATOM typeName=ATOM ;
 
 // ---------------------------------------------------------------- tokens
 

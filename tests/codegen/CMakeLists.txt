@@ -26,7 +26,8 @@ set(codegen_tests
   header                # --emit=header: strict C11, the board's prototypes
   two-agents            # two agents in one program, stepped in turns
   emit-kinds            # --emit asm/llvm, -O0..-Os
-  run-exit-codes)       # aslc run: exit statuses, stdout and stderr
+  run-exit-codes        # aslc run: exit statuses, stdout and stderr
+  out-parameters)       # out parameters of actions and internal actions, in C, on both targets
 # Under the sanitizers aslc runs several times slower. ram-matches-analysis
 # (every conformance program compiled twice) checks sizes, not memory
 # safety, and its compiles are the conformance suite's, which runs
