@@ -380,12 +380,15 @@ class Checker {
     }
     std::string name = beliefName(l);
     const InterfaceDecl* decl = program_.action({name, l.arity()});
-    std::string need = std::string(decl && decl->kind == InterfaceDecl::Kind::Internal ? "the internal action " : "the action ") + quoted(name);
+    InterfaceDecl::Kind kind = actionKind(name);
+    std::string need = (kind == InterfaceDecl::Kind::Internal ? "the internal action " : "the action ") + quoted(name);
     // The arguments are values, but for the `out` ones, which the action
-    // binds when it succeeds.
+    // binds when it succeeds. Called with another arity than declared, it
+    // is that error alone: which arguments are outputs is not known.
+    bool wrongArity = !decl && program_.interface() && !declaredArities(kind, name).empty();
     std::vector<Typed> types;
     for (std::size_t k = 0; k < l.args.size(); ++k) {
-      types.push_back(value(*l.args[k], env, decl && decl->isOutput(k) ? nullptr : &need));
+      types.push_back(value(*l.args[k], env, wrongArity || (decl && decl->isOutput(k)) ? nullptr : &need));
     }
     for (const TermPtr& a : l.annotations) value(*a, env, &need);
     if (program_.interface()) {
@@ -820,7 +823,7 @@ class Checker {
   }
 
   void declaredAction(const Literal& l, const std::string& name, const std::vector<Typed>& types) {
-    InterfaceDecl::Kind kind = name.find('.') != std::string::npos ? InterfaceDecl::Kind::Internal : InterfaceDecl::Kind::Action;
+    InterfaceDecl::Kind kind = actionKind(name);
     std::string what(spelling(kind));
     if (const InterfaceDecl* decl = program_.action({name, l.arity()})) {
       for (std::size_t i = 0; i < types.size(); ++i) {

@@ -45,9 +45,10 @@ const InterfaceDecl* Interface::find(InterfaceDecl::Kind kind, std::string_view 
   return it == index_.end() ? nullptr : &decls_[it->second];
 }
 
-const InterfaceDecl* Interface::action(std::string_view name, std::size_t arity) const {
-  bool internal = name.find('.') != std::string_view::npos;
-  return find(internal ? InterfaceDecl::Kind::Internal : InterfaceDecl::Kind::Action, name, arity);
+InterfaceDecl::Kind actionKind(std::string_view name) {
+  return name.find('.') != std::string_view::npos ? InterfaceDecl::Kind::Internal : InterfaceDecl::Kind::Action;
 }
+
+const InterfaceDecl* Interface::action(std::string_view name, std::size_t arity) const { return find(actionKind(name), name, arity); }
 
 }  // namespace aslc

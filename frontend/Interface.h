@@ -44,6 +44,10 @@ struct InterfaceDecl {
 };
 std::string_view spelling(InterfaceDecl::Kind kind);
 
+// What an action formula `name(...)` calls: a user internal action
+// (`mylib.dist`, a name with a '.', as in Jason) or an environment action.
+InterfaceDecl::Kind actionKind(std::string_view name);
+
 // Everything declared by the interface files given to one compilation.
 class Interface {
  public:
@@ -56,8 +60,7 @@ class Interface {
   // `phase`), or null.
   const InterfaceDecl* find(InterfaceDecl::Kind kind, std::string_view name, std::size_t arity,
                             std::string_view phase = {}) const;
-  // What an action formula `name(...)` calls: a user internal action
-  // (`mylib.dist`, a name with a '.', as in Jason) or an environment action.
+  // The declaration an action formula `name(...)` calls (actionKind), or null.
   const InterfaceDecl* action(std::string_view name, std::size_t arity) const;
 
  private:

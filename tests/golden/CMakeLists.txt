@@ -20,12 +20,18 @@ endforeach()
 add_test(NAME golden.diagnostics.include-project
          COMMAND aslc check --verify ${CMAKE_CURRENT_SOURCE_DIR}/include-project/src/agt/agent.asl)
 
-# Code generation's diagnostics: `aslc compile --verify`, nothing written.
+# Code generation's diagnostics: `aslc compile --verify`, nothing written
+# (a first-line `// ARGS: ...` as above).
 file(GLOB codegen_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/codegen/*.asl)
 foreach(test ${codegen_tests})
   get_filename_component(name ${test} NAME_WE)
+  file(STRINGS ${test} first_line LIMIT_COUNT 1)
+  set(extra_args "")
+  if(first_line MATCHES "^// ARGS: (.*)$")
+    separate_arguments(extra_args UNIX_COMMAND "${CMAKE_MATCH_1}")
+  endif()
   add_test(NAME golden.codegen.${name}
-           COMMAND aslc compile --verify --target host ${test}
+           COMMAND aslc compile --verify --target host ${extra_args} ${test}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/codegen)
 endforeach()
 

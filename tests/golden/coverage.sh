@@ -19,7 +19,10 @@ for test in *.asl; do
     grep -o '"code":"[^"]*"' | cut -d'"' -f4 >>"$seen" || true
 done
 for test in ../codegen/*.asl; do
-  "$aslc" compile --diagnostics-format=json --target host -o /dev/null "$test" 2>&1 >/dev/null |
+  args=()
+  first=$(head -n 1 "$test")
+  if [[ $first =~ ^//\ ARGS:\ (.*)$ ]]; then read -r -a args <<<"${BASH_REMATCH[1]}"; fi
+  (cd ../codegen && "$aslc" compile --diagnostics-format=json --target host -o /dev/null "${args[@]}" "$test") 2>&1 >/dev/null |
     grep -o '"code":"[^"]*"' | cut -d'"' -f4 >>"$seen" || true
 done
 grep -ho 'expect_code [a-z0-9-]*' "$root"/tests/robustness/*.sh 2>/dev/null | cut -d' ' -f2 >>"$seen" || true
