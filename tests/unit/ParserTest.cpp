@@ -696,5 +696,72 @@ TEST(Parser, InterfaceErrors) {
   EXPECT_EQ(api.decls()[1].params.size(), 1u);
 }
 
+// `out` parameters and user internal actions: which parameters are outputs,
+// their types and ranges; an internal action is found by its dotted name.
+TEST(Parser, InterfaceOutParametersAndInternalActions) {
+  SourceManager sources;
+  test::CollectingConsumer consumer;
+  DiagnosticEngine diags(consumer);
+  FileId file = sources.addBuffer("lib.asi",
+                                  "action lookup(string, out int).\n"
+                                  "internal mylib.dist(int, int, out float)[cycles(20)].\n"
+                                  "action read_distance(out int).\n"
+                                  "action beep(int).\n");
+  Interface api;
+  parseInterface(file, sources, diags, api);
+  ASSERT_TRUE(consumer.empty()) << test::dump(consumer);
+  ASSERT_EQ(api.decls().size(), 4u);
+  const InterfaceDecl& lookup = api.decls()[0];
+  EXPECT_EQ(lookup.kind, InterfaceDecl::Kind::Action);
+  EXPECT_EQ(lookup.params, (std::vector<ValueType>{ValueType::String, ValueType::Int}));
+  EXPECT_EQ(lookup.outputs, (std::vector<bool>{false, true}));
+  EXPECT_TRUE(lookup.hasOutputs());
+  EXPECT_FALSE(lookup.isOutput(0));
+  EXPECT_TRUE(lookup.isOutput(1));
+  EXPECT_FALSE(lookup.isOutput(2));  // past the parameters
+  // The range of an out parameter is its type's.
+  EXPECT_EQ(test::span(sources, lookup.paramRanges[1]), "1:27-1:30");
+  const InterfaceDecl& dist = api.decls()[1];
+  EXPECT_EQ(dist.kind, InterfaceDecl::Kind::Internal);
+  EXPECT_EQ(dist.name, "mylib.dist");
+  EXPECT_EQ(test::span(sources, dist.nameRange), "2:10-2:20");
+  EXPECT_EQ(dist.params, (std::vector<ValueType>{ValueType::Int, ValueType::Int, ValueType::Float}));
+  EXPECT_EQ(dist.outputs, (std::vector<bool>{false, false, true}));
+  EXPECT_EQ(dist.cycles, std::optional<std::uint32_t>(20));
+  EXPECT_EQ(api.decls()[2].outputs, (std::vector<bool>{true}));
+  EXPECT_FALSE(api.decls()[3].hasOutputs());
+  EXPECT_EQ(api.action("mylib.dist", 3), &dist);
+  EXPECT_EQ(api.action("lookup", 2), &lookup);
+  EXPECT_EQ(api.action("mylib.dist", 2), nullptr);
+  EXPECT_EQ(api.find(InterfaceDecl::Kind::Action, "mylib.dist", 3), nullptr);
+  EXPECT_EQ(actionKind("mylib.dist"), InterfaceDecl::Kind::Internal);
+  EXPECT_EQ(actionKind("lookup"), InterfaceDecl::Kind::Action);
+}
+
+// A mode other than `out`, `out` outside an action, an internal action
+// without a library, and an action with one are errors that drop the
+// declaration.
+TEST(Parser, InterfaceOutParameterErrors) {
+  SourceManager sources;
+  test::CollectingConsumer consumer;
+  DiagnosticEngine diags(consumer);
+  FileId file = sources.addBuffer("bad.asi",
+                                  "action a(in int).\n"
+                                  "percept b(out int).\n"
+                                  "internal c(out int).\n"
+                                  "action d.e(out int).\n"
+                                  "action f(int, out int).\n");
+  Interface api;
+  parseInterface(file, sources, diags, api);
+  ASSERT_EQ(consumer.size(), 4u) << test::dump(consumer);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(consumer[k].id, DiagId::InvalidInterfaceDecl) << k;
+  EXPECT_EQ(test::span(sources, consumer[0].range), "1:10-1:12");
+  EXPECT_EQ(test::span(sources, consumer[1].range), "2:11-2:14");
+  EXPECT_EQ(test::span(sources, consumer[2].range), "3:10-3:11");
+  EXPECT_EQ(test::span(sources, consumer[3].range), "4:8-4:11");
+  ASSERT_EQ(api.decls().size(), 1u);
+  EXPECT_EQ(api.decls()[0].name, "f");
+}
+
 }  // namespace
 }  // namespace aslc
