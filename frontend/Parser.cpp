@@ -1,5 +1,7 @@
 #include "frontend/Parser.h"
 
+#include <algorithm>
+
 #include "AgentSpeakLexer.h"
 #include "AgentSpeakParser.h"
 #include "frontend/AstBuilder.h"
@@ -234,6 +236,20 @@ class ItemParser {
   std::vector<antlr4::Token*> tokens_;
 };
 
+// An internal action of another name whose C name (each '.' a '_',
+// codegen/Emitter.h actionSymbol) is that of `decl`, or null.
+const InterfaceDecl* sameCName(const Interface& declared, const InterfaceDecl& decl) {
+  if (decl.kind != InterfaceDecl::Kind::Internal) return nullptr;
+  auto flat = [](std::string name) {
+    std::replace(name.begin(), name.end(), '.', '_');
+    return name;
+  };
+  for (const InterfaceDecl& d : declared.decls()) {
+    if (d.kind == decl.kind && d.name != decl.name && flat(d.name) == flat(decl.name)) return &d;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 std::unique_ptr<ast::Agent> parseAgent(FileId file, const SourceManager& sources, DiagnosticEngine& diags) {
@@ -253,6 +269,12 @@ void parseInterface(FileId file, const SourceManager& sources, DiagnosticEngine&
   AstBuilder builder(sources, file, diags);
   items.run([&](AgentSpeakParser& parser) {
     if (auto decl = builder.interfaceDecl(parser.interfaceDecl())) {
+      if (const InterfaceDecl* other = sameCName(into, *decl)) {
+        diags.report(DiagId::InvalidInterfaceDecl, decl->nameRange,
+                     {"'" + decl->name + "' and '" + other->name + "' would be the same C function; rename one"})
+            .note(other->nameRange, "'" + other->name + "' is declared here");
+        return;
+      }
       SourceRange at = decl->nameRange;
       std::string what = decl->phase.empty() ? decl->name + "/" + std::to_string(decl->params.size())
                                              : decl->name + "(" + decl->phase + ")";
