@@ -142,7 +142,7 @@ class Emitter {
     rtStep_ = declare("aslc_rt_step", i32_, {ptr_});
     rtStats_ = declare("aslc_rt_stats", v, {ptr_, ptr_});
     rtUnifyArgs_ = declare("aslc_rt_unify_args", i32_, {ptr_, ptr_, i32_, ptr_, ptr_, ptr_});
-    rtUnify_ = declare("aslc_rt_unify", i32_, {ptr_, ptr_, ptr_, ptr_, ptr_});
+    rtUnifyAtomic_ = declare("aslc_rt_unify_atomic", i32_, {ptr_, ptr_, ptr_, ptr_, ptr_});
     rtUnifyEvent_ = declare("aslc_rt_unify_event", i32_, {ptr_, i32_, ptr_, i32_, ptr_, ptr_, ptr_});
     rtUndo_ = declare("aslc_rt_undo", v, {ptr_, ptr_, i32_});
     loopMark_ = declare(kLoopMarkFunction, v, {i32_});
@@ -1058,7 +1058,7 @@ class Emitter {
     for (const auto& [k, pattern] : outs) {
       Value* cell = entryAlloca(cell_, "out.cell");
       storeValueCell(decl.params[k], b_.CreateLoad(cType(decl.params[k]), args[k]), cell);
-      failUnless(b_.CreateCall(rtUnify_, {s.program, patternPtr(pattern), cell, s.vars, s.trail}));
+      failUnless(b_.CreateCall(rtUnifyAtomic_, {s.program, patternPtr(pattern), cell, s.vars, s.trail}));
     }
     retOutcome(pcPtr, step.next, kContinue);
   }
@@ -1352,7 +1352,7 @@ class Emitter {
   GlobalVariable *state_ = nullptr, *events_ = nullptr, *runQueue_ = nullptr, *intentions_ = nullptr, *solver_ = nullptr,
                  *wakeTimes_ = nullptr;
   std::vector<GlobalVariable*> beliefStores_;
-  Function *rtInit_, *rtStep_, *rtStats_, *rtUnify_, *rtUnifyArgs_, *rtUnifyEvent_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,
+  Function *rtInit_, *rtStep_, *rtStats_, *rtUnifyAtomic_, *rtUnifyArgs_, *rtUnifyEvent_, *rtUndo_, *rtTest_, *rtArgInt_, *rtArgFloat_, *rtArgText_,
       *rtPrint_, *rtBeliefMatch_, *rtAdd_, *rtRemove_, *rtReplace_, *rtPercept_, *rtPostGoal_,
       *rtPostGoal0_, *rtDropAll_, *rtFramesOf_, *rtPerceptFlip_, *rtFault_, *rtSolverReset_, *rtSolverMark_, *rtSolverCut_, *rtRuleFirst_, *rtRuleNext_,
       *loopMark_;

@@ -316,6 +316,12 @@ uint32_t aslc_rt_ia_wait(const aslc_program *p, const aslc_cell *args, uint32_t 
 
 /* Terms. `vars` are the frame's variable slots. */
 uint32_t aslc_rt_unify(const aslc_program *p, const aslc_cell *pattern, const aslc_cell *value, aslc_cell *vars, aslc_trail *trail);
+/* Unifies a pattern with one atomic value (an action's `out` argument with
+ * what the C code wrote): a variable binds or compares, an expression
+ * compares its value, a structure or list fails. No recursion, so its cost
+ * is that of one cell, not of the largest term. */
+uint32_t aslc_rt_unify_atomic(const aslc_program *p, const aslc_cell *pattern, const aslc_cell *value, aslc_cell *vars,
+                              aslc_trail *trail);
 /* Unifies `count` argument patterns with `count` ground values. */
 uint32_t aslc_rt_unify_args(const aslc_program *p, const aslc_cell *patterns, uint32_t count, const aslc_cell *values,
                             aslc_cell *vars, aslc_trail *trail);

@@ -255,6 +255,33 @@ uint32_t aslc_rt_unify(const aslc_program *p, const aslc_cell *t, const aslc_cel
   }
 }
 
+uint32_t aslc_rt_unify_atomic(const aslc_program *p, const aslc_cell *t, const aslc_cell *v, aslc_cell *vars,
+                              aslc_trail *trail) {
+  switch (t->tag) {
+    case ASLC_ANON: return true;
+    case ASLC_VAR: {
+      aslc_cell *slot = &vars[t->value];
+      /* Bound: to a ground term, which is v only if it is atomic. */
+      if (slot->tag != ASLC_FREE) return slot->size == 1 && same_atomic(slot, v);
+      if (trail->count >= ASLC_TRAIL_MAX) {
+        aslc_rt_fault(p, ASLC_FAULT_TERM_TOO_LARGE);
+        return false;
+      }
+      *slot = *v;
+      trail->slots[trail->count++] = (uint16_t)t->value;
+      return true;
+    }
+    case ASLC_OP:
+    case ASLC_FUNCTION: {
+      aslc_cell x;
+      return aslc_rt_value(p, t, vars, &x) && same_atomic(&x, v);
+    }
+    case ASLC_STRUCT:
+    case ASLC_CONS: return false;
+    default: return same_atomic(t, v);
+  }
+}
+
 bool aslc_rt_shares(const aslc_cell *args, uint32_t count, const aslc_cell *vars) {
   uint32_t cells = (uint32_t)(aslc_rt_skip(args, count) - args);
   for (uint32_t a = 0; a < cells; ++a) {

@@ -460,6 +460,38 @@ TEST_F(RuntimeUnify, BoundVariableComparesWithTheValue) {
   EXPECT_EQ(static_cast<int32_t>(vars[0].value), 5);
 }
 
+// An action's out argument meets the one value the C code wrote: a free
+// variable binds, a bound one or a constant compares (1 = 1.0 as in
+// Jason), a structure never matches.
+TEST_F(RuntimeUnify, OutArgumentUnifiesWithTheAtomicValueWritten) {
+  auto atomic = [&](const Cells& pattern, const Cells& value) {
+    return aslc_rt_unify_atomic(&prog, pattern.data(), value.data(), vars, &trail);
+  };
+  EXPECT_EQ(atomic(Var(1), Int(40)), 1u);
+  EXPECT_EQ(vars[1].tag, ASLC_INT);
+  EXPECT_EQ(static_cast<int32_t>(vars[1].value), 40);
+  ASSERT_EQ(trail.count, 1u);
+  EXPECT_EQ(trail.slots[0], 1u);
+  EXPECT_EQ(atomic(Var(1), Int(40)), 1u);  // bound now: compares
+  EXPECT_EQ(atomic(Var(1), Int(41)), 0u);
+  EXPECT_EQ(trail.count, 1u);
+  EXPECT_EQ(atomic(Int(3), Int(3)), 1u);
+  EXPECT_EQ(atomic(Int(3), Int(4)), 0u);
+  EXPECT_EQ(atomic(Int(2), Float(2.0f)), 1u);
+  EXPECT_EQ(atomic(Float(1.5f), Float(1.5f)), 1u);
+  EXPECT_EQ(atomic(Atom(kA), Int(0)), 0u);
+  EXPECT_EQ(atomic(Anon(), Float(0.5f)), 1u);
+  EXPECT_EQ(atomic(Struct(kF, {Int(1)}), Int(1)), 0u);
+  vars[2] = Struct(kF, {Int(1)})[0];  // the first cell of a bound structure
+  vars[2].size = 2;
+  EXPECT_EQ(atomic(Var(2), Int(1)), 0u);
+  // X + 1 with X = 40 is 41.
+  EXPECT_EQ(atomic(Op(ASLC_OP_ADD, Var(1), Int(1)), Int(41)), 1u);
+  EXPECT_EQ(atomic(Op(ASLC_OP_ADD, Var(1), Int(1)), Int(40)), 0u);
+  EXPECT_EQ(trail.count, 1u);
+  EXPECT_TRUE(g_hooks.faults.empty());
+}
+
 TEST_F(RuntimeUnify, AnonymousVariableMatchesAnythingAndBindsNothing) {
   EXPECT_EQ(unify(Anon(), Int(1)), 1u);
   EXPECT_EQ(unify(Anon(), Str(kStrHi)), 1u);
