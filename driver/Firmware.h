@@ -30,10 +30,11 @@ struct LinkedFirmware {
   std::uint64_t flashBytes = 0, ramBytes = 0;
 };
 
-// Compiles board `name`'s firmware in `dir` and links it with the agent
+// Compiles board `name`'s firmware and the C files `libraries` (the user's
+// actions and internal actions) in `dir` and links them with the agent
 // object writeFirmwareAgent left there (symbol prefix `agentName`). False
 // if a tool failed or the image is unusable (reported on stderr).
 bool linkFirmware(const std::string& name, const std::string& agentName, bool phasePins, const std::filesystem::path& dir,
-                  LinkedFirmware& out);
+                  LinkedFirmware& out, const std::vector<std::string>& libraries = {});
 
 }  // namespace aslc::driver

@@ -1,8 +1,10 @@
 // `aslc firmware`: the agent compiled and linked with a board's firmware
 // (targets/BOARD/, on its chip's start-up in targets/CHIP/) into an image
 // to flash: a UF2 file or an ELF executable.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -24,7 +26,7 @@ namespace {
 
 const char* const kFirmwareHelp =
     "Usage: aslc firmware FILE.asl --board NAME -o OUT.uf2|OUT.elf [-I DIR]... [--map FILE]\n"
-    "                     [--no-phase-pins]\n"
+    "                     [--interface FILE.asi]... [--lib FILE.c]... [--no-phase-pins]\n"
     "\n"
     "Compiles the agent and links it with the board's firmware into an image for\n"
     "the robot: a UF2 file (copy it to the RPI-RP2 drive that appears when the\n"
@@ -37,6 +39,11 @@ const char* const kFirmwareHelp =
     "  -o OUT           the image: OUT.uf2 or OUT.elf\n"
     "  -I DIR           also look for included files in DIR (repeatable)\n"
     "  --map FILE       also write the linker's map of the image\n"
+    "  --interface FILE.asi  more declarations besides the board's: the agent's own\n"
+    "                   actions and internal actions (repeatable)\n"
+    "  --lib FILE.c     C code that implements them, compiled into the image\n"
+    "                   (include \"agent.h\", the header 'aslc compile --emit=header'\n"
+    "                   writes; repeatable)\n"
     "  --no-phase-pins  leave the phase-marker pins alone (docs/firmware.md)\n"
     "  -h, --help       show this help\n"
     "\n";
@@ -67,6 +74,7 @@ const char* const kAgentName = "agent";
 struct Request {
   bool help = false;
   std::string agentPath, board, output, map;
+  std::vector<std::string> interfaces, libraries;  // the user's, besides the board's
   bool phasePins = true;
   IncludeSearch includes;
   DiagnosticFlags diagnostics;
@@ -77,8 +85,8 @@ bool endsWith(const std::string& text, std::string_view suffix) {
 }
 
 Request parseArguments(Arguments& args) {
-  static constexpr std::string_view kOptions[] = {"--board", "-o", "-I", "--map", "--no-phase-pins", "--help",
-                                                  "--color", "--diagnostics-format", "--error-limit", "-Werror"};
+  static constexpr std::string_view kOptions[] = {"--board", "-o", "-I", "--map", "--interface", "--lib", "--no-phase-pins",
+                                                  "--help", "--color", "--diagnostics-format", "--error-limit", "-Werror"};
   Request r;
   while (!args.done()) {
     if (args.flag("--help") || args.flag("-h")) {
@@ -92,6 +100,10 @@ Request parseArguments(Arguments& args) {
       r.includes.sourcePath.push_back(*dir);
     } else if (auto map = args.value("--map")) {
       r.map = *map;
+    } else if (auto interface = args.value("--interface")) {
+      r.interfaces.push_back(*interface);
+    } else if (auto library = args.value("--lib")) {
+      r.libraries.push_back(*library);
     } else if (args.flag("--no-phase-pins")) {
       r.phasePins = false;
     } else if (args.peek().size() > 1 && args.peek()[0] == '-') {
@@ -134,10 +146,11 @@ std::string libgccPath(const fs::path& dir) {
   return path;
 }
 
-// Compiles the firmware's sources and links them with the agent object;
-// the ELF file's path, or empty (reported) if a step failed.
+// Compiles the firmware's sources and the user's (`libraries`) and links
+// them with the agent object; the ELF file's path, or empty (reported) if a
+// step failed.
 fs::path buildFirmware(const FirmwareBoard& board, const std::string& agentName, bool phasePins, const fs::path& dir,
-                       const fs::path& mapPath) {
+                       const fs::path& mapPath, const std::vector<std::string>& libraries) {
   fs::path targets = targetsDirectory();
   fs::path chipDir = targets / board.chip, boardDir = targets / board.name, coreDir = targets / "cortex-m0plus";
   std::vector<std::string> compile = {"clang-19", "--target=thumbv6m-none-eabi", "-mcpu=cortex-m0plus", "-mthumb",
@@ -159,6 +172,17 @@ fs::path buildFirmware(const FirmwareBoard& board, const std::string& agentName,
       if (!buildStep(command, dir / "build.log", "the firmware")) return {};
       objects.push_back(object);
     }
+  }
+  // The user's C code with the same flags, but for -Werror: its warnings
+  // are its author's to weigh.
+  fs::create_directories(dir / "user");
+  for (std::size_t k = 0; k < libraries.size(); ++k) {
+    std::string object = (dir / "user" / (std::to_string(k) + "-" + fs::path(libraries[k]).filename().string() + ".o")).string();
+    std::vector<std::string> command;
+    std::copy_if(compile.begin(), compile.end(), std::back_inserter(command), [](const std::string& f) { return f != "-Werror"; });
+    command.insert(command.end(), {"-c", libraries[k], "-o", object});
+    if (!buildStep(command, dir / "build.log", "the firmware")) return {};
+    objects.push_back(object);
   }
   std::string libgcc = libgccPath(dir);
   if (libgcc.empty()) return {};
@@ -205,6 +229,7 @@ std::map<std::string, PartSize> partSizes(const std::string& map) {
     std::string part = in.find("/agent/") != std::string::npos   ? "agent (with aslc's runtime)"
                        : in.find("/chip/") != std::string::npos  ? "chip (start-up, clocks, timer)"
                        : in.find("/board/") != std::string::npos ? "board (drivers, maze API, main)"
+                       : in.find("/user/") != std::string::npos  ? "your C code (--lib)"
                        : in.find("libgcc") != std::string::npos  ? "libgcc (division)"
                                                                  : "";
     if (part.empty()) continue;  // the linker's own: counted with the gaps
@@ -255,10 +280,10 @@ bool writeFirmwareAgent(const codegen::AgentModel& model, const std::string& age
 }
 
 bool linkFirmware(const std::string& name, const std::string& agentName, bool phasePins, const fs::path& dir,
-                  LinkedFirmware& out) {
+                  LinkedFirmware& out, const std::vector<std::string>& libraries) {
   const FirmwareBoard& board = findBoard(name);
   fs::path mapPath = dir / "firmware.map";
-  fs::path elfPath = buildFirmware(board, agentName, phasePins, dir, mapPath);
+  fs::path elfPath = buildFirmware(board, agentName, phasePins, dir, mapPath, libraries);
   if (elfPath.empty()) return false;
   out.elf = readText(elfPath);
   std::string imageError;
@@ -312,8 +337,9 @@ int runFirmware(Arguments& args) {
     return kErrors;
   }
   Frontend front;
-  runFrontend(r.agentPath, {boardInterface(board.name)}, r.includes, false, analysis::Target::Rp2040, sources, diags,
-              front);
+  std::vector<std::string> interfaces = {boardInterface(board.name)};
+  interfaces.insert(interfaces.end(), r.interfaces.begin(), r.interfaces.end());
+  runFrontend(r.agentPath, interfaces, r.includes, false, analysis::Target::Rp2040, sources, diags, front);
   std::optional<codegen::AgentModel> model;
   if (front.bounds && front.bounds->complete && !diags.hasErrors()) {
     model = codegen::lowerAgent(*front.program, *front.bounds, kAgentName, diags);
@@ -324,7 +350,7 @@ int runFirmware(Arguments& args) {
   if (!model || diags.hasErrors()) return kErrors;
 
   LinkedFirmware linked;
-  if (!linkFirmware(board.name, kAgentName, r.phasePins, dir.path(), linked)) return kToolFailure;
+  if (!linkFirmware(board.name, kAgentName, r.phasePins, dir.path(), linked, r.libraries)) return kToolFailure;
   std::uint64_t flash = linked.flashBytes, ram = linked.ramBytes;
   OutputError failure;
   image->write(endsWith(r.output, ".uf2") ? uf2Image(linked.elf, linked.flashSegments) : linked.elf);

@@ -13,6 +13,8 @@
 # firmware.maze-api    follow_segment, check_situation, turn_left on a floor
 #                      scripted in time: motor speeds, directions, percepts
 # firmware.buttons     buttons B (BOOTSEL, read from RAM) and C as percepts
+# firmware.user-library  a user internal action (--interface, --lib) in C:
+#                      the motor speeds it computes
 # firmware.fault       an agent's run-time fault and a HardFault: motors
 #                      stopped, the LED's codes
 # firmware.cli-*       the command's usage errors
@@ -47,6 +49,8 @@ firmware_test(maze-api ${Python3_EXECUTABLE} ${here}/check_maze_api.py $<TARGET_
               ${PROJECT_SOURCE_DIR}/targets/pololu-3pi-2040/emulate.mjs ${here}/maze_api.asl ${images})
 firmware_test(buttons ${Python3_EXECUTABLE} ${here}/check_buttons.py $<TARGET_FILE:aslc> ${NODE}
               ${PROJECT_SOURCE_DIR}/targets/pololu-3pi-2040/emulate.mjs ${here}/buttons.asl ${images})
+firmware_test(user-library ${Python3_EXECUTABLE} ${here}/check_user_library.py $<TARGET_FILE:aslc> ${NODE}
+              ${PROJECT_SOURCE_DIR}/targets/pololu-3pi-2040/emulate.mjs ${here}/user_library.asl ${images})
 set_tests_properties(firmware.boot2-crc firmware.uf2 firmware.boot firmware.boot-no-phase-pins
                      PROPERTIES FIXTURES_REQUIRED firmware_images)
 

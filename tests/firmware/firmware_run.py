@@ -23,10 +23,11 @@ def checker(name):
     return check
 
 
-def build_firmware(aslc, agent, elf):
-    """aslc firmware AGENT -o ELF, or a Failure with its output."""
+def build_firmware(aslc, agent, elf, extra=()):
+    """aslc firmware AGENT -o ELF (with the options EXTRA), or a Failure with
+    its output."""
     os.makedirs(os.path.dirname(elf), exist_ok=True)
-    run = subprocess.run([aslc, "firmware", agent, "--board", "pololu-3pi-2040", "-o", elf],
+    run = subprocess.run([aslc, "firmware", agent, "--board", "pololu-3pi-2040", "-o", elf, *extra],
                          capture_output=True, text=True)
     if run.returncode != 0:
         raise Failure(f"aslc firmware {agent} exited with {run.returncode}:\n{run.stderr}")
