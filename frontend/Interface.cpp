@@ -16,11 +16,19 @@ std::string_view spelling(ValueType type) {
 std::string_view spelling(InterfaceDecl::Kind kind) {
   switch (kind) {
     case InterfaceDecl::Kind::Action: return "action";
+    case InterfaceDecl::Kind::Internal: return "internal action";
     case InterfaceDecl::Kind::Percept: return "percept";
     case InterfaceDecl::Kind::Belief: return "belief";
     case InterfaceDecl::Kind::Budget: return "budget";
   }
   return "action";
+}
+
+bool InterfaceDecl::hasOutputs() const {
+  for (bool out : outputs) {
+    if (out) return true;
+  }
+  return false;
 }
 
 const InterfaceDecl* Interface::add(InterfaceDecl decl) {
@@ -36,5 +44,11 @@ const InterfaceDecl* Interface::find(InterfaceDecl::Kind kind, std::string_view 
   auto it = index_.find(Key{kind, std::string(name), arity, std::string(phase)});
   return it == index_.end() ? nullptr : &decls_[it->second];
 }
+
+InterfaceDecl::Kind actionKind(std::string_view name) {
+  return name.find('.') != std::string_view::npos ? InterfaceDecl::Kind::Internal : InterfaceDecl::Kind::Action;
+}
+
+const InterfaceDecl* Interface::action(std::string_view name, std::size_t arity) const { return find(actionKind(name), name, arity); }
 
 }  // namespace aslc

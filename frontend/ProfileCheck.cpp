@@ -34,7 +34,8 @@ bool searched(Place place) { return place == Place::Context || place == Place::R
 
 class Checker {
  public:
-  Checker(const SourceManager& sources, DiagnosticEngine& diags) : sources_(sources), diags_(diags) {}
+  Checker(const SourceManager& sources, DiagnosticEngine& diags, const Interface* interface)
+      : sources_(sources), diags_(diags), interface_(interface) {}
 
   void agent(const Agent& a) {
     for (const ItemRef& item : itemsInSourceOrder(a)) {
@@ -337,9 +338,15 @@ class Checker {
           for (std::size_t k = 0; k < l.args.size(); ++k) term(*l.args[k], k == q ? Place::Context : Place::Term);
           return;
         }
-      } else if (place == Place::Body || searched(place)) {
+      } else if ((place == Place::Body || searched(place)) && !declaredInternal(l.functor)) {
         unsupported(l.functorRange, "the user-defined internal action '" + l.functor + "'",
-                    "internal actions are Java classes in Jason; declare an action in an interface file instead");
+                    "internal actions are Java classes in Jason; declare it in an interface file, 'internal " + l.functor +
+                        "(TYPES).', to call a C function");
+        return;
+      } else if (searched(place)) {
+        // A declared one: a C call, a formula of a plan body.
+        unsupported(l.range, "the user internal action '" + l.functor + "' in a context or rule",
+                    "it is compiled as a formula of a plan body; in contexts and rules it is " + std::string(kNotYet));
         return;
       }
     }
@@ -476,16 +483,26 @@ class Checker {
     return b && b->op >= BinaryOp::Add;
   }
 
+  // Whether the interface declares a user internal action of this name (of
+  // any arity: a call with another one is a wrong-arity error later).
+  bool declaredInternal(const std::string& name) const {
+    if (!interface_) return false;
+    return std::any_of(interface_->decls().begin(), interface_->decls().end(),
+                       [&](const InterfaceDecl& d) { return d.kind == InterfaceDecl::Kind::Internal && d.name == name; });
+  }
+
   const SourceManager& sources_;
   DiagnosticEngine& diags_;
+  const Interface* interface_;
   bool inBody_ = false;  // in a plan body (its formulas and conditions)
   bool relation_ = false;  // in a relation of a context
 };
 
 }  // namespace
 
-void checkEmbeddedProfile(const ast::Agent& agent, const SourceManager& sources, DiagnosticEngine& diags) {
-  Checker(sources, diags).agent(agent);
+void checkEmbeddedProfile(const ast::Agent& agent, const SourceManager& sources, DiagnosticEngine& diags,
+                          const Interface* interface) {
+  Checker(sources, diags, interface).agent(agent);
 }
 
 }  // namespace aslc
