@@ -146,6 +146,17 @@ void sourceOfGoals(Plan& p) {
   }
 }
 
+// Jason's parser drops a plan body's first formula when it is `true`
+// (`+!g <- true.` has an empty body); a later `true` stays, an action.
+void dropLeadingTrue(Plan& p) {
+  if (!p.body || p.body->formulas.empty()) return;
+  const Formula& first = p.body->formulas.front();
+  const auto* l = first.kind == FormulaKind::Action && first.term ? first.term->as<Literal>() : nullptr;
+  if (l && l->functorKind == FunctorKind::True && l->args.empty() && !l->hasAnnotations) {
+    p.body->formulas.erase(p.body->formulas.begin());
+  }
+}
+
 void rewriteInBody(Body& body, std::string_view name) {
   for (Formula& f : body.formulas) {
     if (f.kind == FormulaKind::Action && f.term) {
@@ -175,6 +186,7 @@ void rewriteInBody(Body& body, std::string_view name) {
 
 void rewriteSimpleActions(Agent& agent, std::string_view name) {
   for (Plan& p : agent.plans) {
+    dropLeadingTrue(p);
     sourceOfGoals(p);
     if (p.context) rewriteInQuery(p.context, name);
     if (p.body) rewriteInBody(*p.body, name);

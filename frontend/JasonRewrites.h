@@ -25,6 +25,7 @@ void applyJasonRewrites(ast::Agent& agent);
 //   nothing and always holds (`true == true`), so that the intention still
 //   takes its step there. A `.log` whose level is no atom is left for the
 //   profile check to report.
+// A plan body's first formula `true` goes, as Jason's parser drops it.
 // And a goal trigger's `source(X)` annotations (`+!g[source(A)]`), which
 // match Jason's `source(self)` of every goal event, become the relations
 // `source(X) = source(self)` before the plan's context.

@@ -215,8 +215,8 @@ TEST(ProfileCheck, UnknownDirective) {
 // argument.
 TEST(ProfileCheck, WaitsForATimeOrABeliefChange) {
   auto p = check("+!g <- .wait(100); .wait(T); .wait(T * 2 + 1); .wait({+b(X)}); .wait({-b}, 10); .wait({+c(1)}, 5, E);\n"
-                 "  .wait({+!g(1)}); .wait(done); .wait({-!g}); .wait({+b[source(s)]}); .wait(1, 2).\n");
-  ASSERT_EQ(p->consumer.size(), 4u) << test::dump(p->consumer);
+                 "  .wait({+!g(1)}); .wait(done); .wait({-!g}); .wait({+b[source(s)]}); .wait(1, 2); .wait({+b : c}).\n");
+  ASSERT_EQ(p->consumer.size(), 5u) << test::dump(p->consumer);
   EXPECT_EQ(p->consumer[0].message,
             "'.wait' for a formula is not supported by the embedded profile: "
             "not implemented yet; '.wait(ms)', and '.wait({+b(X)}, ...)' for a belief's change or a goal's, are compiled");
@@ -228,7 +228,10 @@ TEST(ProfileCheck, WaitsForATimeOrABeliefChange) {
             "'.wait' for an annotated or namespaced belief '{+b[source(s)]}' is not supported by the embedded profile: "
             "not implemented yet");
   EXPECT_EQ(p->consumer[3].message, "'.wait(ms)' with more arguments is not supported by the embedded profile: not implemented yet");
-  EXPECT_EQ(p->consumer.ids(), std::vector<DiagId>(4, DiagId::UnsupportedConstruct));
+  EXPECT_EQ(p->consumer[4].message,
+            "'.wait' for '{+b : c}' is not supported by the embedded profile: "
+            "not implemented yet; '.wait(ms)', and '.wait({+b(X)}, ...)' for a belief's change or a goal's, are compiled");
+  EXPECT_EQ(p->consumer.ids(), std::vector<DiagId>(5, DiagId::UnsupportedConstruct));
 }
 
 // Unsupported internal actions are found inside nested bodies and arguments.
