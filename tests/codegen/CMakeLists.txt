@@ -32,7 +32,7 @@ set(codegen_tests
 # (every conformance program compiled twice) checks sizes, not memory
 # safety, and its compiles are the conformance suite's, which runs
 # sanitized: released build only.
-set(codegen_timeout 180)
+set(codegen_timeout 300)  # ram-matches-analysis compiles every conformance program twice
 if(ASLC_SANITIZE)
   set(codegen_timeout 900)
   list(REMOVE_ITEM codegen_tests ram-matches-analysis)
