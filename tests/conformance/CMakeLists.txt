@@ -5,8 +5,9 @@
 # conformance.host.NAME and conformance.rp2040.NAME (the rp2040 runs need
 # node); and once more as a large agent, whose steps code generation keeps
 # in tables: conformance.host-tables.NAME and conformance.rp2040-tables.NAME
-# (but for the standard library's cases, and rp2040-tables for the first 40
-# only, below; a sanitized build runs the host variant only).
+# (but for the standard library's cases; rp2040-tables for the first 40,
+# host-tables for the others, below; a sanitized build runs the host
+# variant only).
 # Features code generation does not compile yet (each is a clear error from
 # `aslc compile`, never a silent change): their cases are skipped, not
 # dropped, and run again as soon as the tag leaves this list (none today).
@@ -34,16 +35,17 @@ endif()
 # The table variants skip the standard library's cases (100 to 389): their
 # actions are compiled as code in either layout, which the plain variants
 # run; the tables' steps and plan selection are the core language's, whose
-# cases (below 100, and 390 on) run in all four variants.
+# cases (below 100, and 390 on) run as tables on one target at least: the
+# first 40 on Thumb (rp2040-tables), the others on the host (host-tables).
 file(GLOB conformance_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.asl)
 foreach(case ${conformance_cases})
   get_filename_component(name ${case} NAME_WE)
   set(case_variants ${conformance_variants})
   if(name MATCHES "^(1[0-9][0-9]|2[0-9][0-9]|3[0-8][0-9])-")
     list(FILTER case_variants EXCLUDE REGEX "tables$")
-  elseif(NOT name MATCHES "^[0-3][0-9]-")
-    # The tables on Thumb (their layout in a 32-bit program) on the first
-    # 40 cases; host-tables runs every core case.
+  elseif(name MATCHES "^[0-3][0-9]-")
+    list(FILTER case_variants EXCLUDE REGEX "^host-tables$")
+  else()
     list(FILTER case_variants EXCLUDE REGEX "^rp2040-tables$")
   endif()
   foreach(variant ${case_variants})

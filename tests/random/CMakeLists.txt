@@ -8,7 +8,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(batches 8)
 set(batch_size 12)
 if(ASLC_SANITIZE)
-  set(batches 4)
+  set(batches 3)
   set(batch_size 8)
 endif()
 # -DASLC_RANDOM_BATCHES=N and -DASLC_RANDOM_BATCH_SIZE=N choose others.

@@ -125,6 +125,12 @@ set(scale_cases
   scale-beliefs-analyze
   scale-plans-check
   limit-16-bit-counts)
+# The scale-* cases measure growth, which the sanitizers' own slowness
+# hides: released build only (the deep-* cases, whose depth the sanitizers'
+# larger frames make deeper, run in both).
+if(ASLC_SANITIZE)
+  list(FILTER scale_cases EXCLUDE REGEX "^scale-")
+endif()
 foreach(case ${scale_cases})
   add_test(NAME robustness.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scale.sh $<TARGET_FILE:aslc> ${case})
