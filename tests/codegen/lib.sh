@@ -60,6 +60,17 @@ pass() {
 check_eq() {
   if [[ "$2" == "$3" ]]; then pass "$1: $2"; else fail "$1: got '$2', expected '$3'"; fi
 }
+# check_same_file WHAT EXPECTED ACTUAL: the files are equal byte for byte
+# (a diff is printed otherwise); returns 1 when they differ.
+check_same_file() {
+  if cmp -s "$2" "$3"; then
+    pass "$1 is as expected"
+    return 0
+  fi
+  fail "$1 differs:"
+  diff -u --label expected --label actual "$2" "$3"
+  return 1
+}
 finish() {
   if ((checks == 0)); then
     echo "FAIL: no check ran"

@@ -43,13 +43,7 @@ run_agent() {
   tr '|' '\n' <<<"$expected" >"$tmp/expected"
   (cd "$tmp" && "$aslc" run "$agent" --interface "$interface" "$@" >"$tmp/stdout" 2>"$tmp/stderr")
   check_eq "$label: exit status" "$?" 0
-  if cmp -s "$tmp/expected" "$tmp/stdout"; then
-    pass "$label: the agent printed the expected lines"
-  else
-    fail "$label: stdout differs:"
-    diff -u --label expected --label actual "$tmp/expected" "$tmp/stdout"
-    head -n 5 "$tmp/stderr"
-  fi
+  check_same_file "$label: stdout" "$tmp/expected" "$tmp/stdout" || head -n 5 "$tmp/stderr"
 }
 
 expected="gap 15|length 6|scaled 1.5|third 7 is 18 from 25|dist(1, 5) is not 3|bound 4|no more readings"

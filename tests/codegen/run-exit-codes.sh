@@ -37,12 +37,7 @@ run_case() {
   (cd "$tmp" && "$aslc" run "$@" >"$tmp/stdout" 2>"$tmp/stderr")
   local actual=$?
   check_eq "$label: exit status" "$actual" "$status"
-  if cmp -s "$expected" "$tmp/stdout"; then
-    pass "$label: stdout is exactly the printed lines"
-  else
-    fail "$label: stdout differs:"
-    diff -u --label expected --label actual "$expected" "$tmp/stdout"
-  fi
+  check_same_file "$label: stdout" "$expected" "$tmp/stdout"
   if grep -Eq -- "$stderr_re" "$tmp/stderr"; then
     pass "$label: stderr matches /$stderr_re/"
   else

@@ -44,12 +44,7 @@ fi
 "$tmp/two-agents" >"$tmp/stdout" 2>"$tmp/stderr"
 status=$?
 check_eq "exit status of the two-agent program" "$status" 0
-if cmp -s "$here/two-agents.out" "$tmp/stdout"; then
-  pass "stdout equals two-agents.out"
-else
-  fail "stdout differs from two-agents.out:"
-  diff -u --label expected --label actual "$here/two-agents.out" "$tmp/stdout"
-fi
+check_same_file "stdout (two-agents.out)" "$here/two-agents.out" "$tmp/stdout"
 if [[ -s $tmp/stderr ]]; then
   fail "unexpected stderr: $(head -n 5 "$tmp/stderr")"
 fi
