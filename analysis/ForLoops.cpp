@@ -36,8 +36,7 @@ class Counter {
     if (!l || l->functorKind == FunctorKind::True) return 1;  // a relation, `not`, `true`
     if (l->functorKind == FunctorKind::False) return 0;
     if (l->isInternalAction()) {
-      // .findall, .setof and .count hold once, whatever their query finds.
-      if (const CompiledAction* a = findCompiledAction(l->functor); a && a->query >= 0) return 1;
+      if (searchedQuery(q)) return 1;  // .findall, .setof and .count hold once, whatever their query finds
       auto it = library_.find(l);
       return it == library_.end() ? std::nullopt : capped(it->second);
     }
@@ -115,42 +114,18 @@ void outsideLoops(const Body& body, Fn&& fn) {
 
 }  // namespace
 
-namespace {
-
-void collectCounts(const Term& t, std::vector<const Literal*>& out) {
-  if (const auto* l = t.as<Literal>()) {
-    if (l->functor == ".count" && l->args.size() == 1 && calledFunction(t)) {
-      out.push_back(l);
-      return;
-    }
-    for (const TermPtr& a : l->args) collectCounts(*a, out);
-  } else if (const auto* list = t.as<List>()) {
-    for (const TermPtr& e : list->elements) collectCounts(*e, out);
-    if (list->tail) collectCounts(*list->tail, out);
-  } else if (const auto* b = t.as<Binary>()) {
-    collectCounts(*b->lhs, out);
-    collectCounts(*b->rhs, out);
-  } else if (const auto* u = t.as<Unary>()) {
-    collectCounts(*u->operand, out);
-  }
-}
-
-}  // namespace
-
-std::vector<const Literal*> countCalls(const Term& term) {
-  std::vector<const Literal*> out;
-  collectCounts(term, out);
-  return out;
-}
-
 std::vector<const Literal*> countCalls(const Plan& plan) {
   std::vector<const Literal*> out;
-  if (plan.context) collectCounts(*plan.context, out);
+  auto add = [&](const Term& t) {
+    std::vector<const Literal*> calls = countCalls(t);
+    out.insert(out.end(), calls.begin(), calls.end());
+  };
+  if (plan.context) add(*plan.context);
   if (!plan.body) return out;
   forEachFormula(*plan.body, [&](const Formula& f) {
-    if (f.term) collectCounts(*f.term, out);
+    if (f.term) add(*f.term);
     for (const ConditionalBody& branch : f.branches) {
-      if (branch.condition) collectCounts(*branch.condition, out);
+      if (branch.condition) add(*branch.condition);
     }
   });
   return out;

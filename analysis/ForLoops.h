@@ -36,12 +36,12 @@ struct ForLoop {
 std::optional<std::uint64_t> querySolutions(const ast::Term& query, const Program& program,
                                             const std::vector<BeliefBound>& beliefs);
 
-// The calls of the function `.count(Q)` in `term` (Q a query, as in a
-// context), outermost first. In a plan body each is searched when its
+// The calls of the function `.count(Q)` of a term (frontend/StandardLibrary.h)
+// or of a plan's context and body. In a plan body each is searched when its
 // formula runs, in a context when the search reaches the relation it is
 // in, into a frame cell of its own after the loops' (one per call of the
-// context and the body: countCalls).
-std::vector<const ast::Literal*> countCalls(const ast::Term& term);
+// context and the body).
+using aslc::countCalls;
 std::vector<const ast::Literal*> countCalls(const ast::Plan& plan);
 
 // The plan's loops in source order; the first starts after the variables

@@ -445,9 +445,9 @@ class Lowerer {
         q->pattern = pattern(l->args, &vars);
         return q;
       }
-      if (const CompiledAction* action = findCompiledAction(l->functor); l->isInternalAction() && action && action->query >= 0) {
+      if (analysis::searchedQuery(*l)) {
         q->kind = Query::Kind::Collect;
-        q->library = action;
+        q->library = findCompiledAction(l->functor);
         collected(*l, vars, q->lhs, q->pattern);
         return q;
       }

@@ -1080,9 +1080,7 @@ class Emitter {
     emitAllSolutions(*count.query, s, {}, done, [&] { b_.CreateStore(b_.CreateAdd(b_.CreateLoad(i32_, n), u32(1)), n); },
                      fresh);
     b_.SetInsertPoint(done);
-    Value* cell = cellAt(s, u32(count.cell));
-    b_.CreateStore(ConstantStruct::get(cell_, {ConstantInt::get(i8_, kInt), ConstantInt::get(i8_, 0), u16(1), u32(0)}), cell);
-    b_.CreateStore(b_.CreateLoad(i32_, n), b_.CreateStructGEP(cell_, cell, 3));
+    storeValueCell(ValueType::Int, b_.CreateLoad(i32_, n), cellAt(s, u32(count.cell)));
   }
 
   // An action or user internal action: the in arguments converted to C

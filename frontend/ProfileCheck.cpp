@@ -32,20 +32,6 @@ enum class Place { Body, Context, Rule, Belief, Term };
 // Both kinds of search.
 bool searched(Place place) { return place == Place::Context || place == Place::Rule; }
 
-// Whether `t` calls the function .count(Q).
-bool countsIn(const Term& t) {
-  if (const auto* l = t.as<Literal>()) {
-    if (const LibraryEntry* f = calledFunction(t); f && l->functor == ".count") return true;
-    return std::any_of(l->args.begin(), l->args.end(), [](const TermPtr& a) { return countsIn(*a); });
-  }
-  if (const auto* list = t.as<List>()) {
-    return std::any_of(list->elements.begin(), list->elements.end(), [](const TermPtr& e) { return countsIn(*e); });
-  }
-  if (const auto* b = t.as<Binary>()) return countsIn(*b->lhs) || countsIn(*b->rhs);
-  if (const auto* u = t.as<Unary>()) return countsIn(*u->operand);
-  return false;
-}
-
 class Checker {
  public:
   Checker(const SourceManager& sources, DiagnosticEngine& diags, const Interface* interface)
@@ -318,7 +304,7 @@ class Checker {
         } else if (f->status != LibraryStatus::Compiled) {
           diags_.report(DiagId::UnsupportedFunction, l.functorRange,
                         {l.functor + "/" + std::to_string(l.arity()), std::string(reasonFor(*f))});
-        } else if (l.functor == ".count" && countsIn(*l.args[0])) {
+        } else if (l.functor == ".count" && !countCalls(*l.args[0]).empty()) {
           unsupported(l.range, "a '.count(Q)' whose query counts with '.count' again", kNotYet);
         } else if (l.functor == ".count" && !inBody_ && !relation_) {
           // Searched where its formula runs, a step of a plan body, or where
@@ -472,19 +458,12 @@ class Checker {
       return false;
     }
     auto t = waitedTrigger(l);
-    if (!t && !l.args[0]->as<PlanTerm>() && !l.args[0]->as<BodyTerm>()) {
-      unsupported(l.args[0]->range, "'.wait' for a formula", kCompiled);
-      return false;
-    }
-    if (!t) {
-      unsupported(l.args[0]->range, "'.wait' for " + quote(l.args[0]->range), kCompiled);
-      return false;
-    }
-    const auto* literal = t->literal->as<Literal>();
-    bool belief = t->type == TriggerType::Belief && t->op != TriggerOp::GoalState;
-    bool goal = t->type == TriggerType::Achieve && t->op == TriggerOp::Add;
+    const auto* literal = t ? t->literal->as<Literal>() : nullptr;
+    bool belief = t && t->type == TriggerType::Belief && t->op != TriggerOp::GoalState;
+    bool goal = t && t->type == TriggerType::Achieve && t->op == TriggerOp::Add;
     if (!(belief || goal) || !literal || literal->functorKind == FunctorKind::Variable) {
-      unsupported(l.args[0]->range, "'.wait' for " + quote(l.args[0]->range), kCompiled);
+      bool term = l.args[0]->as<PlanTerm>() || l.args[0]->as<BodyTerm>();
+      unsupported(l.args[0]->range, term ? "'.wait' for " + quote(l.args[0]->range) : "'.wait' for a formula", kCompiled);
       return false;
     }
     if (literal->hasAnnotations || literal->nameSpace) {

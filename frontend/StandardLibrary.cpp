@@ -237,6 +237,35 @@ const LibraryEntry* calledFunction(const ast::Term& t) {
   return findFunction(l->functor, l->arity());
 }
 
+namespace {
+
+void collectCounts(const ast::Term& t, std::vector<const ast::Literal*>& out) {
+  using namespace ast;
+  if (const auto* l = t.as<Literal>()) {
+    if (l->functor == ".count" && l->args.size() == 1 && calledFunction(t)) {
+      out.push_back(l);
+      return;
+    }
+    for (const TermPtr& a : l->args) collectCounts(*a, out);
+  } else if (const auto* list = t.as<List>()) {
+    for (const TermPtr& e : list->elements) collectCounts(*e, out);
+    if (list->tail) collectCounts(*list->tail, out);
+  } else if (const auto* b = t.as<Binary>()) {
+    collectCounts(*b->lhs, out);
+    collectCounts(*b->rhs, out);
+  } else if (const auto* u = t.as<Unary>()) {
+    collectCounts(*u->operand, out);
+  }
+}
+
+}  // namespace
+
+std::vector<const ast::Literal*> countCalls(const ast::Term& t) {
+  std::vector<const ast::Literal*> out;
+  collectCounts(t, out);
+  return out;
+}
+
 std::optional<WaitedEvent> waitedTrigger(const ast::Literal& call) {
   using namespace ast;
   if (call.functor != ".wait" || call.args.empty()) return std::nullopt;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace aslc {
 
@@ -71,6 +72,10 @@ const CompiledFunction* compiledFunction(std::string_view name, std::size_t arit
 // functor with a dot, the name and arity of a registered function: Jason's
 // parser, function()), else null. Its status says whether it is compiled.
 const LibraryEntry* calledFunction(const ast::Term& t);
+
+// The calls of the function `.count(Q)` in `t` (Q a query, as in a
+// context), outermost first: those inside Q are not listed.
+std::vector<const ast::Literal*> countCalls(const ast::Term& t);
 
 // The event a `.wait({+b(X)}, ...)` waits for: the trigger of its first
 // argument, a plan term with nothing else (`{+b(X)}`) or a one-formula body
