@@ -20,6 +20,8 @@
 //                                                           -> [1,2,3] then [1,2]
 //     for: the b(W) left, [1], each member                  -> m 1
 //   +!neg: the b(_) are not none; nothing is false          -> neg []
+//   +!alt: [1] is not empty, so the left side fails and its L is
+//     unbound again for the right side                      -> alt [7]
 // Expected stdout: the right-hand sides above, in order.
 // tight: intentions events
 b(1). b(2). b(3).
@@ -37,4 +39,5 @@ r(X) :- b(X) & X > 1.
   while (.findall(Z, b(Z), Zs) & .length(Zs, K) & K > 1) { .abolish(b(K)); .print(Zs) };
   for (.findall(W, b(W), Ws) & .member(M, Ws)) { .print("m ", M) };
   !neg.
-+!neg : not .findall(x, b(_), []) & .findall(1, false, E) <- .print("neg ", E).
++!neg : not .findall(x, b(_), []) & .findall(1, false, E) <- .print("neg ", E); !alt.
++!alt : (.findall(X, b(X), L) & .length(L, 0)) | L = [7] <- .print("alt ", L).
